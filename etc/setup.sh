@@ -1,0 +1,134 @@
+#!/usr/bin/env bash
+#------------------------------------------------------------------------------
+# This file is part of cpmSloshFoam.
+#
+# Description
+#     Makes sure that everything cpmSloshFoam needs to build and run is on the
+#     machine, installing only what is missing:
+#       - an ESI OpenFOAM environment with C++ headers and wmake. A user who
+#         has already sourced one (WM_PROJECT_DIR with src/OpenFOAM and wmake)
+#         keeps it and nothing is installed.
+#       - otherwise Debian's openfoam package (v1912) plus its *source*
+#         package of the same version (headers + wmake are not in the binary
+#         package), unpacked into the git-ignored folder ThirdParty/.
+#       - Eigen and SuiteSparse headers.
+#     Idempotent: a second call only checks and returns within a second.
+#
+# Usage
+#     etc/setup.sh          (called by Allrun, Alltest and Allwmake)
+#------------------------------------------------------------------------------
+set -euo pipefail
+
+projectDir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+thirdParty="$projectDir/ThirdParty"
+stamp="$thirdParty/.setup-done"
+
+say() { echo "setup: $*"; }
+
+# An already sourced ESI OpenFOAM with headers and wmake: use it as it is.
+if [ -n "${WM_PROJECT_DIR:-}" ] \
+   && [ -d "$WM_PROJECT_DIR/src/OpenFOAM" ] \
+   && command -v wmake >/dev/null 2>&1 \
+   && [ "$WM_PROJECT_DIR" != "$thirdParty/OpenFOAM" ]
+then
+    say "using the sourced OpenFOAM in $WM_PROJECT_DIR"
+    if [ ! -f /usr/include/eigen3/Eigen/Dense ] || [ ! -f /usr/include/suitesparse/umfpack.h ]
+    then
+        say "Eigen or SuiteSparse headers missing: install libeigen3-dev libsuitesparse-dev"
+        exit 1
+    fi
+    exit 0
+fi
+
+if [ -f "$stamp" ] && [ -x "$thirdParty/OpenFOAM/wmake/platforms/linux64Gcc/dirToString" ] \
+   && command -v foamDictionary >/dev/null 2>&1
+then
+    exit 0
+fi
+
+asRoot() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi; }
+
+# 1. Debian packages
+need=()
+for pkg in openfoam libeigen3-dev libsuitesparse-dev m4 dpkg-dev bzip2 patch flex g++ make
+do
+    dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" \
+        || need+=("$pkg")
+done
+
+srcList=/etc/apt/sources.list.d/cpmSloshFoam-src.sources
+if [ ! -f "$srcList" ] && ! grep -rqs '^Types:.*deb-src' /etc/apt/sources.list.d/ \
+   && ! grep -qs '^deb-src' /etc/apt/sources.list
+then
+    say "adding a deb-src entry for bookworm main ($srcList)"
+    asRoot tee "$srcList" >/dev/null <<SRC
+Types: deb-src
+URIs: http://deb.debian.org/debian
+Suites: bookworm bookworm-updates
+Components: main
+Signed-By: /usr/share/keyrings/debian-archive-keyring.gpg
+SRC
+    newSrc=1
+fi
+
+if [ "${#need[@]}" -gt 0 ] || [ -n "${newSrc:-}" ] || [ ! -d "$thirdParty/OpenFOAM" ]
+then
+    say "apt-get update"
+    asRoot apt-get update -qq
+fi
+if [ "${#need[@]}" -gt 0 ]
+then
+    say "installing ${need[*]}"
+    DEBIAN_FRONTEND=noninteractive asRoot apt-get install -y -qq "${need[@]}"
+fi
+
+# 2. OpenFOAM source of exactly the installed version (headers + wmake)
+mkdir -p "$thirdParty"
+if [ ! -f "$thirdParty/OpenFOAM/etc/bashrc" ]
+then
+    debVer="$(dpkg-query -W -f='${Version}' openfoam)"
+    say "fetching the Debian source package openfoam=$debVer"
+    (
+        cd "$thirdParty"
+        rm -rf src-download && mkdir src-download && cd src-download
+        apt-get source --download-only "openfoam=$debVer" >/dev/null
+        orig="$(ls openfoam_*.orig.tar.* | head -1)"
+        deb="$(ls openfoam_*.debian.tar.* | head -1)"
+        rm -rf ../OpenFOAM.tmp && mkdir ../OpenFOAM.tmp
+        tar -xf "$orig" -C ../OpenFOAM.tmp --strip-components=1
+        tar -xf "$deb" -C ../OpenFOAM.tmp
+        cd ../OpenFOAM.tmp
+        # Same compiler flags as the Debian libraries we link against
+        if [ -f debian/patches/30_hardening.patch ]
+        then
+            patch -p1 -s < debian/patches/30_hardening.patch
+        fi
+        cd ..
+        mv OpenFOAM.tmp OpenFOAM
+        rm -rf src-download
+    )
+fi
+
+# 3. wmake helpers and lnInclude folders of the libraries we include
+(
+    cd "$thirdParty/OpenFOAM"
+    set +eu
+    export FOAM_INST_DIR="$thirdParty"
+    source etc/bashrc >/dev/null 2>&1
+    set -eu
+    if [ ! -x wmake/platforms/linux64Gcc/dirToString ]
+    then
+        say "building wmake"
+        wmake/src/Allmake >/dev/null
+    fi
+    for lib in OpenFOAM OSspecific/POSIX meshTools dynamicMesh dynamicFvMesh \
+               surfMesh fileFormats triSurface lagrangian/basic sampling \
+               finiteVolume
+    do
+        [ -d "src/$lib" ] || continue
+        [ -d "src/$lib/lnInclude" ] || { say "lnInclude $lib"; wmakeLnInclude -u "src/$lib" >/dev/null; }
+    done
+)
+
+touch "$stamp"
+say "done"

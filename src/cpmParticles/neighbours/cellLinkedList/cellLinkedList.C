@@ -1,0 +1,162 @@
+/*---------------------------------------------------------------------------*\
+  cpmSloshFoam: Consistent Particle Method for violent sloshing
+-------------------------------------------------------------------------------
+License
+    This file is part of cpmSloshFoam.
+
+\*---------------------------------------------------------------------------*/
+
+#include "cellLinkedList.H"
+#include "boundBox.H"
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::label Foam::cpm::cellLinkedList::build
+(
+    const vectorField& x,
+    const scalar radius,
+    neighbourList& nbr
+)
+{
+    const label n = x.size();
+    nbr.radius_ = radius;
+    nbr.offsets_.resize(n + 1);
+    nbr.offsets_[0] = 0;
+
+    if (n == 0)
+    {
+        nbr.indices_.clear();
+        return -1;
+    }
+
+    vector lo(x[0]), hi(x[0]);
+    for (label i = 1; i < n; ++i)
+    {
+        lo = min(lo, x[i]);
+        hi = max(hi, x[i]);
+    }
+
+    const bool twoD = space_.twoD();
+    label nc[3];
+    double nCellsD = 1;
+    for (direction d = 0; d < 3; ++d)
+    {
+        nc[d] = (twoD && d == space_.normal)
+            ? 1
+            : max(label(1), label((hi[d] - lo[d])/radius) + 1);
+        nCellsD *= nc[d];
+    }
+
+    // A box this much larger than the particle count means a runaway
+    if (nCellsD > 64.0*n + 1e6)
+    {
+        const vector c(sum(x)/scalar(n));
+        label far = 0;
+        scalar dFar = -1;
+        forAll(x, i)
+        {
+            const scalar d = magSqr(x[i] - c);
+            if (d > dFar) { dFar = d; far = i; }
+        }
+        return far;
+    }
+
+    const label nCells = nc[0]*nc[1]*nc[2];
+    const scalar inv = 1.0/radius;
+
+    cellOf_.resize(n);
+    cellStart_.resize(nCells + 1);
+    cursor_.resize(nCells);
+    sorted_.resize(n);
+
+    auto cellIndex = [&](const vector& p, label ijk[3])
+    {
+        for (direction d = 0; d < 3; ++d)
+        {
+            ijk[d] = (nc[d] == 1) ? 0 : min(nc[d] - 1, label((p[d] - lo[d])*inv));
+        }
+    };
+
+    // Counting sort of the particles into cells
+    for (label c = 0; c <= nCells; ++c)
+    {
+        cellStart_[c] = 0;
+    }
+    for (label i = 0; i < n; ++i)
+    {
+        label ijk[3];
+        cellIndex(x[i], ijk);
+        const label c = ijk[0] + nc[0]*(ijk[1] + nc[1]*ijk[2]);
+        cellOf_[i] = c;
+        ++cellStart_[c + 1];
+    }
+    for (label c = 0; c < nCells; ++c)
+    {
+        cellStart_[c + 1] += cellStart_[c];
+        cursor_[c] = cellStart_[c];
+    }
+    for (label i = 0; i < n; ++i)
+    {
+        sorted_[cursor_[cellOf_[i]]++] = i;
+    }
+
+    const scalar r2 = radius*radius;
+
+    // Visit the neighbours of i; the same loop counts and fills
+    auto visit = [&](const label i, auto&& action)
+    {
+        label ijk[3];
+        cellIndex(x[i], ijk);
+        const label lo0 = max(label(0), ijk[0] - 1), hi0 = min(nc[0] - 1, ijk[0] + 1);
+        const label lo1 = max(label(0), ijk[1] - 1), hi1 = min(nc[1] - 1, ijk[1] + 1);
+        const label lo2 = max(label(0), ijk[2] - 1), hi2 = min(nc[2] - 1, ijk[2] + 1);
+        const vector& xi = x[i];
+
+        for (label c2 = lo2; c2 <= hi2; ++c2)
+        {
+            for (label c1 = lo1; c1 <= hi1; ++c1)
+            {
+                const label row = nc[0]*(c1 + nc[1]*c2);
+                const label s = cellStart_[row + lo0];
+                const label e = cellStart_[row + hi0 + 1];
+                for (label k = s; k < e; ++k)
+                {
+                    const label j = sorted_[k];
+                    if (j != i && magSqr(x[j] - xi) < r2)
+                    {
+                        action(j);
+                    }
+                }
+            }
+        }
+    };
+
+    DynamicList<label>& off = nbr.offsets_;
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        label cnt = 0;
+        visit(i, [&cnt](const label) { ++cnt; });
+        off[i + 1] = cnt;
+    }
+    for (label i = 0; i < n; ++i)
+    {
+        off[i + 1] += off[i];
+    }
+
+    nbr.indices_.resize(off[n]);
+    label* idx = nbr.indices_.begin();
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        label k = off[i];
+        visit(i, [&k, idx](const label j) { idx[k++] = j; });
+    }
+
+    return -1;
+}
+
+
+// ************************************************************************* //
