@@ -9,7 +9,7 @@ source etc/bashrc
 f="$1"
 inc=""
 for d in $(find src/cpmParticles -type d -not -path '*/Make*' -not -path '*/lnInclude*'); do inc="$inc -I$d"; done
-exec g++ -std=c++14 -O1 -g0 -fPIC -fopenmp -DUSE_OMP -Wall -Wextra -Wno-unused-parameter -Wno-attributes -Wold-style-cast \
+g++ -std=c++14 -O1 -g0 -fPIC -fopenmp -DUSE_OMP -Wall -Wextra -Wno-unused-parameter -Wno-attributes -Wold-style-cast \
   -DWM_DP -DWM_LABEL_SIZE=32 -DNoRepository -ftemplate-depth-100 -DOPENFOAM=1912 \
   -I/usr/include/eigen3 -I/usr/include/suitesparse \
   -I$WM_PROJECT_DIR/src/OpenFOAM/lnInclude -I$WM_PROJECT_DIR/src/OSspecific/POSIX/lnInclude \
