@@ -27,11 +27,27 @@ Description
     }
     \endverbatim
 
-    Residuals are normalised as ||b - A x||_2 / ||b||_2 (1 when b = 0 and
-    x = 0; then the solve returns at once). Each solve returns an OpenFOAM
-    solverPerformance, printed by the caller in the usual format
-    "GMRES:  Solving for p, Initial residual = ..., Final residual = ...,
-    No Iterations N".
+    Residuals are normalised as ||b - A x||_2 / ||b||_2; when b = 0 by
+    max(||A x0||, small) (x0 the initial guess), and when b = 0 and x0 = 0
+    the solve returns at once with residuals 0 and 0 iterations. A solver
+    converges when the residual is below tolerance or below relTol times
+    the initial residual, and after at least minIter iterations; failure to
+    converge (or a NaN residual) is reported by converged() == false, never
+    by a FatalError. Each solve returns an OpenFOAM solverPerformance,
+    printed by the caller in the usual format "GMRES:  Solving for p,
+    Initial residual = ..., Final residual = ..., No Iterations N".
+
+Usage
+    Entries read by every solver (the solver-specific ones are listed in
+    each solver's header):
+    \table
+        Property     | Description                          | Required | Default
+        solver       | GMRES, BiCGStab or direct            | yes      |
+        tolerance    | absolute tolerance, >= 0             | no       | 1e-6
+        relTol       | tolerance relative to initial, >= 0  | no       | 0
+        maxIter      | maximum number of iterations, >= 0   | no       | 1000
+        minIter      | minimum number of iterations, <= maxIter | no   | 0
+    \endtable
 
 SourceFiles
     cpmLinearSolver.C
@@ -43,7 +59,7 @@ SourceFiles
 #define cpm_cpmLinearSolver_H
 
 #include "cpmSparseMatrix.H"
-#include "SolverPerformance.H"
+#include "solverPerformance.H"
 #include "dictionary.H"
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
@@ -75,6 +91,37 @@ protected:
         scalar relTol_;
         label maxIter_;
         label minIter_;
+
+
+    // Protected Member Functions
+
+        //- The residual normalisation: ||b||, or max(||A x0||, small)
+        //  when b = 0 (then ||b - A x0|| = ||A x0||)
+        static scalar normFactor(const scalar normB, const scalar normR0);
+
+        //- True when b = 0 and x = 0: x is the solution, nothing to do
+        static bool trivial(const scalar normB, const UList<scalar>& x);
+
+        //- Convergence test on the normalised residual
+        bool converged
+        (
+            const scalar res,
+            const scalar initialRes,
+            const label nIter
+        ) const
+        {
+            return
+                nIter >= minIter_
+             && (res < tolerance_ || res < relTol_*initialRes);
+        }
+
+        //- FatalError unless x, b and A have the same size
+        void checkSizes
+        (
+            const cpmSparseMatrix& A,
+            const UList<scalar>& x,
+            const UList<scalar>& b
+        ) const;
 
 
 public:

@@ -1,0 +1,246 @@
+/*---------------------------------------------------------------------------*\
+  cpmSloshFoam: Consistent Particle Method for violent sloshing
+-------------------------------------------------------------------------------
+License
+    This file is part of cpmSloshFoam.
+
+Class
+    Foam::cpm::cpmCloudFields
+
+Description
+    The six per-particle fields of a CPM cloud, stored as OpenFOAM
+    lagrangian files in <time>/lagrangian/<cloudName>/:
+
+    \table
+        File        | Class                  | Content
+        positions   | Cloud<passiveParticle> | (x y z) -1, see cpmPositions
+        U           | vectorField            | velocity [m/s]
+        p           | scalarField            | pressure [Pa]
+        rho         | scalarField            | density [kg/m^3]
+        kind        | labelField             | 0 fluid, 1 wall (particleKind)
+        freeSurface | labelField             | 1 on the free surface, else 0
+    \endtable
+
+    ParaView's OpenFOAM reader shows them as region lagrangian/<cloudName>
+    (it also needs constant/polyMesh, see tankOutlineMesh).
+
+    The bundle is itself a regIOobject registered to Time with AUTO_WRITE,
+    while the six fields are registered with NO_WRITE: runTime.write()
+    therefore goes through writeObject() here, which stops with a
+    FatalError if the sizes differ (ParaView silently drops fields whose
+    length is not the particle count) and then writes all six. Each file
+    goes to the current time folder: regIOobject::writeObject moves the
+    instance of objects registered to Time to time().timeName() on write.
+
+    The bundle's own name, "<cloudName>Fields", only names the registry
+    entry; no file of that name is written.
+
+Usage
+    \verbatim
+        // new cloud, or restart from the start time's files if present
+        cpm::cpmCloudFields cloud(runTime, IOobject::READ_IF_PRESENT);
+
+        cloud.setSize(n);
+        vectorField& x = cloud.positions();
+        ...
+        runTime.write();
+    \endverbatim
+
+    Reading: positions, U, p, rho and kind must exist (MUST_READ, or when
+    positions exists with READ_IF_PRESENT); a missing freeSurface file is
+    taken as all zeros.
+
+SourceFiles
+    cpmCloudFields.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef cpm_cpmCloudFields_H
+#define cpm_cpmCloudFields_H
+
+#include "cpmPositions.H"
+#include "IOField.H"
+#include "labelField.H"
+#include "scalarField.H"
+#include "Time.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace cpm
+{
+
+/*---------------------------------------------------------------------------*\
+                       Class cpmCloudFields Declaration
+\*---------------------------------------------------------------------------*/
+
+class cpmCloudFields
+:
+    public regIOobject
+{
+public:
+
+    //- The cloud name used by cpmSloshFoam: "cpmCloud"
+    static const word defaultCloudName;
+
+
+private:
+
+    // Private Data
+
+        //- Name of the cloud (subfolder of <time>/lagrangian)
+        const word cloudName_;
+
+        //- Whether the fields were read from files
+        const bool read_;
+
+        cpmPositions positions_;
+        IOField<vector> U_;
+        IOField<scalar> p_;
+        IOField<scalar> rho_;
+        IOField<label> kind_;
+        IOField<label> freeSurface_;
+
+
+    // Private Member Functions
+
+        //- IOobject of one field file
+        static IOobject fieldIO
+        (
+            const Time& runTime,
+            const word& cloudName,
+            const word& fieldName,
+            IOobject::readOption r
+        );
+
+        //- Whether to read, from the read option and the positions file
+        static bool readRequired
+        (
+            const Time& runTime,
+            const word& cloudName,
+            IOobject::readOption r
+        );
+
+
+public:
+
+    //- Runtime type information
+    TypeName("cpmCloudFields");
+
+
+    // Constructors
+
+        //- Construct empty (r = NO_READ, the default), or read from
+        //  <runTime.timeName()>/lagrangian/<cloudName>/ (MUST_READ; or
+        //  READ_IF_PRESENT: read when the positions file exists, else empty)
+        explicit cpmCloudFields
+        (
+            const Time& runTime,
+            IOobject::readOption r = IOobject::NO_READ,
+            const word& cloudName = defaultCloudName
+        );
+
+
+    //- Destructor
+    virtual ~cpmCloudFields() = default;
+
+
+    // Member Functions
+
+        //- Whether <runTime.timeName()>/lagrangian/<cloudName>/positions
+        //  exists
+        static bool found
+        (
+            const Time& runTime,
+            const word& cloudName = defaultCloudName
+        );
+
+        const word& cloudName() const
+        {
+            return cloudName_;
+        }
+
+        //- True if the fields came from files
+        bool wasRead() const
+        {
+            return read_;
+        }
+
+        //- Number of particles (size of positions)
+        label size() const
+        {
+            return positions_.size();
+        }
+
+        //- Resize all six fields; new entries are zero (kind FLUID)
+        void setSize(const label n);
+
+        //- FatalError naming the fields whose size is not size()
+        void checkSizes() const;
+
+        // Direct access to the fields
+
+            vectorField& positions() { return positions_.positions(); }
+            const vectorField& positions() const
+            {
+                return positions_.positions();
+            }
+
+            vectorField& U() { return U_; }
+            const vectorField& U() const { return U_; }
+
+            scalarField& p() { return p_; }
+            const scalarField& p() const { return p_; }
+
+            scalarField& rho() { return rho_; }
+            const scalarField& rho() const { return rho_; }
+
+            labelField& kind() { return kind_; }
+            const labelField& kind() const { return kind_; }
+
+            labelField& freeSurface() { return freeSurface_; }
+            const labelField& freeSurface() const { return freeSurface_; }
+
+
+        // The IO objects, e.g. for their instance() or objectPath()
+
+            const cpmPositions& positionsIO() const { return positions_; }
+            const IOField<vector>& UIO() const { return U_; }
+            const IOField<scalar>& pIO() const { return p_; }
+            const IOField<scalar>& rhoIO() const { return rho_; }
+            const IOField<label>& kindIO() const { return kind_; }
+            const IOField<label>& freeSurfaceIO() const
+            {
+                return freeSurface_;
+            }
+
+
+        // Write
+
+            //- Not used: the fields write themselves
+            virtual bool writeData(Ostream&) const
+            {
+                return true;
+            }
+
+            //- Check the sizes, then write the six fields into
+            //  <time().timeName()>/lagrangian/<cloudName>/
+            virtual bool writeObject
+            (
+                IOstream::streamFormat fmt,
+                IOstream::versionNumber ver,
+                IOstream::compressionType cmp,
+                const bool valid
+            ) const;
+};
+
+
+} // End namespace cpm
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

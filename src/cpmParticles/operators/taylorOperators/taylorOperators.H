@@ -1,0 +1,256 @@
+/*---------------------------------------------------------------------------*\
+  cpmSloshFoam: Consistent Particle Method for violent sloshing
+-------------------------------------------------------------------------------
+License
+    This file is part of cpmSloshFoam.
+
+Class
+    Foam::cpm::taylorOperators
+
+Description
+    Gradient and Laplacian of the Consistent Particle Method, paper
+    Eqs. (7)-(11): a second-order Taylor expansion about each fluid particle
+    fitted to its neighbours (r_ij < r_e) by weighted least squares with the
+    inverse-distance weight w_j = r_e/r_ij. The 9x9 (3D) or 5x5 (2D) normal
+    matrix sum_j w_j^2 P_j P_j^T, P_j = (h, k, l, h^2/2, k^2/2, l^2/2, hk, hl,
+    kl), is factorised by Cholesky; the derivative weights of every pair,
+
+        grad f_i = sum_j a_ij (f_j - f_i'),   lap f_i = sum_j d_ij (f_j - f_i),
+
+    are stored per pair (same numbering as the neighbourList), so that the
+    pressure Poisson matrix, the pressure gradient and the viscous term reuse
+    them. Offsets are scaled by r_e before the fit so that the normal matrix
+    is O(1) and its condition number means the same at every spacing.
+
+    The pressure gradient uses p_i' = min(p_j, j within r_e, i included),
+    Eq. (9), when gradientShift is minNeighbour (default), or p_i' = p_i.
+
+    Fallback. Where the normal matrix is singular or ill-conditioned (few or
+    coplanar neighbours: splashes, jets, corners) the stencil is reduced
+    step by step, and each particle's level is kept:
+      - full:     second order with cross terms (9 / 5 unknowns)
+      - reduced:  second order without the cross derivatives (6 / 4): the
+                  Laplacian stays consistent for fields without cross terms
+      - first:    linear fit (3 / 2): gradient only; the particle gets no
+                  Laplacian and the pressure equation treats it as a
+                  free-surface particle (p = 0)
+      - none:     fewer than nDims independent directions: zero gradient,
+                  the particle moves ballistically
+    A level is accepted when the Cholesky factorisation succeeds and its
+    reciprocal condition estimate is at least minRcond. The counts of each
+    level are reported every step.
+
+Usage
+    In constant/cpmProperties:
+    \verbatim
+    operators
+    {
+        gradientShift   minNeighbour;   // minNeighbour (Eq. 9) | none
+        minRcond        1e-6;           // fallback threshold
+    }
+    \endverbatim
+
+SourceFiles
+    taylorOperators.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef cpm_taylorOperators_H
+#define cpm_taylorOperators_H
+
+#include "cpmTypes.H"
+#include "neighbourList.H"
+#include "vectorField.H"
+#include "scalarField.H"
+#include "Enum.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace cpm
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class taylorOperators Declaration
+\*---------------------------------------------------------------------------*/
+
+class taylorOperators
+{
+public:
+
+    //- Stencil level of a particle
+    enum level : char
+    {
+        NONE = 0,
+        FIRST = 1,
+        REDUCED = 2,
+        FULL = 3
+    };
+
+    enum class shiftType { minNeighbour, none };
+
+    static const Enum<shiftType> shiftTypeNames;
+
+
+private:
+
+    // Private Data
+
+        const spaceInfo& space_;
+
+        //- Influence radius [m]
+        scalar re_;
+
+        scalar minRcond_;
+
+        shiftType shift_;
+
+        //- Gradient weight of each pair
+        DynamicList<vector> gradCoeff_;
+
+        //- Laplacian weight of each pair
+        DynamicList<scalar> lapCoeff_;
+
+        //- Level of each particle (NONE for wall particles)
+        DynamicList<char> level_;
+
+        //- Number of fluid particles at each level, last update
+        label count_[4];
+
+
+    // Private Member Functions
+
+        //- Fit particle i with the N-term basis; true if accepted
+        template<int N>
+        bool fit
+        (
+            const label i,
+            const vectorField& x,
+            const neighbourList& nbr,
+            const level lev
+        );
+
+
+public:
+
+    // Constructors
+
+        taylorOperators
+        (
+            const spaceInfo& space,
+            const scalar re,
+            const dictionary& dict
+        );
+
+
+    // Member Functions
+
+        //- Recompute the pair weights of every fluid particle
+        void update
+        (
+            const vectorField& x,
+            const UList<label>& kind,
+            const neighbourList& nbr
+        );
+
+        level stencil(const label i) const
+        {
+            return level(level_[i]);
+        }
+
+        bool hasLaplacian(const label i) const
+        {
+            return level_[i] >= REDUCED;
+        }
+
+        //- Number of fluid particles at a level in the last update
+        label count(const level lev) const
+        {
+            return count_[lev];
+        }
+
+        const DynamicList<vector>& gradCoeff() const { return gradCoeff_; }
+        const DynamicList<scalar>& lapCoeff() const { return lapCoeff_; }
+
+        shiftType gradientShift() const { return shift_; }
+
+        //- Pressure gradient of Eq. (9) at particle i
+        inline vector grad
+        (
+            const label i,
+            const neighbourList& nbr,
+            const UList<scalar>& f
+        ) const;
+
+        //- Laplacian at particle i (zero without a Laplacian stencil)
+        template<class Type>
+        inline Type laplacian
+        (
+            const label i,
+            const neighbourList& nbr,
+            const UList<Type>& f
+        ) const;
+
+        //- Log line
+        void writeInfo(Ostream& os) const;
+};
+
+
+// * * * * * * * * * * * * * * * * Inline Functions  * * * * * * * * * * * * //
+
+inline Foam::vector Foam::cpm::taylorOperators::grad
+(
+    const label i,
+    const neighbourList& nbr,
+    const UList<scalar>& f
+) const
+{
+    const label b = nbr.begin(i), e = nbr.end(i);
+
+    scalar fShift = f[i];
+    if (shift_ == shiftType::minNeighbour)
+    {
+        for (label k = b; k < e; ++k)
+        {
+            fShift = min(fShift, f[nbr[k]]);
+        }
+    }
+
+    vector g(Zero);
+    for (label k = b; k < e; ++k)
+    {
+        g += gradCoeff_[k]*(f[nbr[k]] - fShift);
+    }
+    return g;
+}
+
+
+template<class Type>
+inline Type Foam::cpm::taylorOperators::laplacian
+(
+    const label i,
+    const neighbourList& nbr,
+    const UList<Type>& f
+) const
+{
+    Type l(Zero);
+    if (level_[i] >= REDUCED)
+    {
+        for (label k = nbr.begin(i); k < nbr.end(i); ++k)
+        {
+            l += lapCoeff_[k]*(f[nbr[k]] - f[i]);
+        }
+    }
+    return l;
+}
+
+
+} // End namespace cpm
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

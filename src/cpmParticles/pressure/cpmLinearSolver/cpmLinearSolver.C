@@ -1,0 +1,111 @@
+/*---------------------------------------------------------------------------*\
+  cpmSloshFoam: Consistent Particle Method for violent sloshing
+-------------------------------------------------------------------------------
+License
+    This file is part of cpmSloshFoam.
+
+\*---------------------------------------------------------------------------*/
+
+#include "cpmLinearSolver.H"
+#include "cpmVectorOps.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace cpm
+{
+    defineTypeNameAndDebug(cpmLinearSolver, 0);
+    defineRunTimeSelectionTable(cpmLinearSolver, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::cpm::cpmLinearSolver::cpmLinearSolver
+(
+    const word& fieldName,
+    const dictionary& dict
+)
+:
+    fieldName_(fieldName),
+    dict_(dict),
+    tolerance_(dict.getOrDefault<scalar>("tolerance", 1e-6)),
+    relTol_(dict.getOrDefault<scalar>("relTol", 0)),
+    maxIter_(dict.getOrDefault<label>("maxIter", 1000)),
+    minIter_(dict.getOrDefault<label>("minIter", 0))
+{
+    // Written as !(v >= 0) so that a NaN is rejected too
+    if (!(tolerance_ >= 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'tolerance' = " << tolerance_
+            << " in solver dictionary for " << fieldName_
+            << ": expected a value >= 0" << exit(FatalIOError);
+    }
+    if (!(relTol_ >= 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'relTol' = " << relTol_
+            << " in solver dictionary for " << fieldName_
+            << ": expected a value >= 0" << exit(FatalIOError);
+    }
+    if (maxIter_ < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'maxIter' = " << maxIter_
+            << " in solver dictionary for " << fieldName_
+            << ": expected an integer >= 0" << exit(FatalIOError);
+    }
+    if (minIter_ < 0 || minIter_ > maxIter_)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'minIter' = " << minIter_
+            << " in solver dictionary for " << fieldName_
+            << ": expected an integer in [0, maxIter = " << maxIter_ << ']'
+            << exit(FatalIOError);
+    }
+}
+
+
+// * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * * //
+
+Foam::scalar Foam::cpm::cpmLinearSolver::normFactor
+(
+    const scalar normB,
+    const scalar normR0
+)
+{
+    return (normB > 0) ? normB : max(normR0, SMALL);
+}
+
+
+bool Foam::cpm::cpmLinearSolver::trivial
+(
+    const scalar normB,
+    const UList<scalar>& x
+)
+{
+    return normB == 0 && vectorOps::dot(x.size(), x.cdata(), x.cdata()) == 0;
+}
+
+
+void Foam::cpm::cpmLinearSolver::checkSizes
+(
+    const cpmSparseMatrix& A,
+    const UList<scalar>& x,
+    const UList<scalar>& b
+) const
+{
+    if (x.size() != A.n() || b.size() != A.n())
+    {
+        FatalErrorInFunction
+            << "Solving for " << fieldName_ << ": matrix of size " << A.n()
+            << " but solution size " << x.size()
+            << " and source size " << b.size() << exit(FatalError);
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,275 @@
+/*---------------------------------------------------------------------------*\
+  cpmSloshFoam: Consistent Particle Method for violent sloshing
+-------------------------------------------------------------------------------
+License
+    This file is part of cpmSloshFoam.
+
+Application
+    testOperators
+
+Description
+    Checks the Taylor least-squares operators (paper Eqs. 7-11) and the
+    particle density (Eqs. 4-6):
+      - on jittered particle sets (jitter up to 0.2 L0), gradient and
+        Laplacian of quadratic fields are exact to round-off at interior
+        particles, 3D and 2D;
+      - for a smooth non-polynomial field the error falls with L0 at the
+        expected order (gradient 2, Laplacian 1 on irregular sets);
+      - on the undisturbed lattice the interior density equals rho0 to 1e-10.
+
+\*---------------------------------------------------------------------------*/
+
+#include "taylorOperators.H"
+#include "densityWeight.H"
+#include "cellLinkedList.H"
+#include "Random.H"
+#include "IOstreams.H"
+#include "clock.H"
+
+using namespace Foam;
+using namespace Foam::cpm;
+
+static label nFailed = 0;
+
+static void check(const bool ok, const std::string& what, const std::string& figures)
+{
+    Info<< (ok ? "PASS: " : "FAIL: ") << what.c_str() << " (" << figures.c_str() << ")" << nl;
+    if (!ok) ++nFailed;
+}
+
+static std::string fmt(const char* f, double a, double b = 0, double c = 0)
+{
+    char buf[256];
+    snprintf(buf, sizeof buf, f, a, b, c);
+    return buf;
+}
+
+struct particleSet
+{
+    vectorField x;
+    labelList kind;
+    boolList interior;
+};
+
+//- Lattice block of n points per side, spacing L0, jitter up to jit*L0;
+//  interior = at least r_e + L0 away from the block boundary
+static particleSet makeSet(const spaceInfo& sp, label n, scalar L0, scalar jit, scalar re, label seed)
+{
+    Random rnd(seed);
+    particleSet s;
+    const label nz = sp.twoD() ? 1 : n;
+    DynamicList<vector> x;
+    DynamicList<bool> in;
+    const scalar ext = (n - 1)*L0;
+    const scalar margin = re + L0;
+    for (label k = 0; k < nz; ++k)
+    for (label j = 0; j < n; ++j)
+    for (label i = 0; i < n; ++i)
+    {
+        vector p(Zero);
+        if (sp.twoD())
+        {
+            p[sp.c0] = i*L0;
+            p[sp.c1] = j*L0;
+        }
+        else
+        {
+            p = vector(i*L0, j*L0, k*L0);
+        }
+        vector d;
+        do
+        {
+            d = vector(rnd.sample01<scalar>(), rnd.sample01<scalar>(), rnd.sample01<scalar>());
+            d = 2*d - vector::one;
+            d = sp.project(d);
+        } while (mag(d) > 1);
+        p += jit*L0*d;
+        bool inner = true;
+        for (direction c = 0; c < 3; ++c)
+        {
+            if (sp.twoD() && c == sp.normal) continue;
+            if (p[c] < margin || p[c] > ext - margin) inner = false;
+        }
+        x.append(p);
+        in.append(inner);
+    }
+    s.x.transfer(x);
+    s.kind.setSize(s.x.size(), label(FLUID));
+    s.interior.setSize(s.x.size());
+    forAll(in, i) s.interior[i] = in[i];
+    return s;
+}
+
+// Quadratic f = a + b.x + x.C.x (C symmetric)
+struct quadratic
+{
+    scalar a; vector b; symmTensor C;
+    scalar operator()(const vector& x) const { return a + (b & x) + (x & (C & x)); }
+    vector grad(const vector& x) const { return b + 2*(C & x); }
+    scalar lap(const spaceInfo& sp) const
+    {
+        if (sp.twoD()) return 2*(C.component(sp.c0 == 0 ? symmTensor::XX : symmTensor::YY)
+            + C.component(sp.c1 == 2 ? symmTensor::ZZ : symmTensor::YY));
+        return 2*tr(C);
+    }
+};
+
+static void quadraticTest(const spaceInfo& sp, const word& tag)
+{
+    const scalar L0 = 0.01;
+    const scalar re = 2.1*L0;
+    spaceInfo s(sp); s.L0 = L0;
+    particleSet ps = makeSet(s, s.twoD() ? 24 : 12, L0, 0.2, re, 7);
+
+    cellLinkedList cll(s);
+    neighbourList nbr;
+    cll.build(ps.x, re, nbr);
+
+    dictionary d; dictionary od; od.add("gradientShift", word("none")); d.add("operators", od);
+    taylorOperators ops(s, re, d);
+    ops.update(ps.x, ps.kind, nbr);
+
+    quadratic q{1.3, vector(0.7, -1.1, 2.3), symmTensor(3.1, -0.4, 0.9, -1.7, 0.25, 2.2)};
+    if (s.twoD())
+    {
+        // In-plane field only
+        q.b[s.normal] = 0;
+        q.C = symmTensor(3.1, 0, 0.9, 0, 0, 2.2);
+        if (s.normal != 1) FatalErrorInFunction << "test assumes normal y" << exit(FatalError);
+    }
+
+    scalarField f(ps.x.size());
+    forAll(f, i) f[i] = q(ps.x[i]);
+
+    scalar gErr = 0, lErr = 0, gScale = 0;
+    label nInt = 0, nFull = 0;
+    forAll(f, i)
+    {
+        if (!ps.interior[i]) continue;
+        ++nInt;
+        if (ops.stencil(i) == taylorOperators::FULL) ++nFull;
+        const vector g = ops.grad(i, nbr, f);
+        const scalar l = ops.laplacian(i, nbr, f);
+        gErr = max(gErr, mag(g - q.grad(ps.x[i])));
+        gScale = max(gScale, mag(q.grad(ps.x[i])));
+        lErr = max(lErr, mag(l - q.lap(s)));
+    }
+    const scalar relG = gErr/gScale, relL = lErr/mag(q.lap(s));
+    check(nInt > 0 && nFull == nInt, tag + ": full second-order stencil at all interior particles",
+        fmt("%g interior, %g full", nInt, nFull));
+    check(relG < 1e-9, tag + ": gradient of a quadratic exact (jitter 0.2 L0)", fmt("max rel err %.2e", relG));
+    check(relL < 1e-9, tag + ": Laplacian of a quadratic exact (jitter 0.2 L0)", fmt("max rel err %.2e", relL));
+}
+
+// Smooth field f = sin(2x) cos(3y) exp(z) (2D: sin(2x) exp(z)... in plane)
+static scalar fSmooth(const spaceInfo& s, const vector& x)
+{
+    if (s.twoD()) return std::sin(2*x[s.c0])*std::cos(3*x[s.c1]);
+    return std::sin(2*x.x())*std::cos(3*x.y())*std::exp(x.z());
+}
+static vector gSmooth(const spaceInfo& s, const vector& x)
+{
+    if (s.twoD())
+    {
+        vector g(Zero);
+        g[s.c0] = 2*std::cos(2*x[s.c0])*std::cos(3*x[s.c1]);
+        g[s.c1] = -3*std::sin(2*x[s.c0])*std::sin(3*x[s.c1]);
+        return g;
+    }
+    const scalar e = std::exp(x.z());
+    return vector
+    (
+        2*std::cos(2*x.x())*std::cos(3*x.y())*e,
+        -3*std::sin(2*x.x())*std::sin(3*x.y())*e,
+        std::sin(2*x.x())*std::cos(3*x.y())*e
+    );
+}
+static scalar lSmooth(const spaceInfo& s, const vector& x)
+{
+    if (s.twoD()) return -13*fSmooth(s, x);
+    return (-4 - 9 + 1)*fSmooth(s, x);
+}
+
+static void convergenceTest(const spaceInfo& sp, const word& tag)
+{
+    const scalar side = 1.0;
+    scalarList gE, lE, hs;
+    for (const label n : {11, 21, 41})
+    {
+        const scalar L0 = side/(n - 1);
+        const scalar re = 2.1*L0;
+        spaceInfo s(sp); s.L0 = L0;
+        particleSet ps = makeSet(s, (s.twoD() ? 4*n : n), L0, 0.2, re, 11);
+        cellLinkedList cll(s);
+        neighbourList nbr;
+        cll.build(ps.x, re, nbr);
+        dictionary d; dictionary od; od.add("gradientShift", word("none")); d.add("operators", od);
+        taylorOperators ops(s, re, d);
+        ops.update(ps.x, ps.kind, nbr);
+
+        scalarField f(ps.x.size());
+        forAll(f, i) f[i] = fSmooth(s, ps.x[i]);
+        scalar g2 = 0, l2 = 0; label m = 0;
+        forAll(f, i)
+        {
+            if (!ps.interior[i]) continue;
+            g2 += magSqr(ops.grad(i, nbr, f) - gSmooth(s, ps.x[i]));
+            l2 += sqr(ops.laplacian(i, nbr, f) - lSmooth(s, ps.x[i]));
+            ++m;
+        }
+        gE.append(std::sqrt(g2/m));
+        lE.append(std::sqrt(l2/m));
+        hs.append(L0);
+    }
+    const label k = gE.size() - 1;
+    const scalar og = std::log(gE[k-1]/gE[k])/std::log(hs[k-1]/hs[k]);
+    const scalar ol = std::log(lE[k-1]/lE[k])/std::log(hs[k-1]/hs[k]);
+    check(og > 1.7, tag + ": gradient error of a smooth field falls at second order",
+        fmt("rms err %.2e -> %.2e, order %.2f", gE[0], gE[k], og));
+    check(ol > 0.8 && lE[k] < lE[0], tag + ": Laplacian error of a smooth field falls at (at least) first order",
+        fmt("rms err %.2e -> %.2e, order %.2f", lE[0], lE[k], ol));
+}
+
+static void densityTest(const spaceInfo& sp, const word& tag)
+{
+    const scalar L0 = 0.02, re = 2.1*L0, rho0 = 998.2;
+    spaceInfo s(sp); s.L0 = L0;
+    particleSet ps = makeSet(s, s.twoD() ? 20 : 10, L0, 0.0, re, 3);
+    cellLinkedList cll(s);
+    neighbourList nbr;
+    cll.build(ps.x, re, nbr);
+    densityWeight w(re, s.nDims, dictionary());
+    const scalar m = rho0/w.latticeSum(L0, s.nDims);
+    scalarField rho;
+    w.density(ps.x, nbr, m, rho);
+    scalar err = 0; label nInt = 0;
+    forAll(rho, i)
+    {
+        if (!ps.interior[i]) continue;
+        err = max(err, mag(rho[i] - rho0)/rho0);
+        ++nInt;
+    }
+    check(nInt > 0 && err < 1e-10, tag + ": interior density on the undisturbed lattice equals rho0",
+        fmt("%g interior, max rel err %.2e", nInt, err));
+
+    // Continuity of Eq. (5) at r_c
+    const scalar a = w(w.rc()*(1 - 1e-9)), b = w(w.rc());
+    check(mag(a - b)/b < 2e-3, tag + ": weight function continuous at r_c",
+        fmt("jump %.2e", mag(a - b)/b));
+}
+
+int main(int argc, char* argv[])
+{
+    spaceInfo s3; s3.nDims = 3;
+    spaceInfo s2; s2.nDims = 2; s2.normal = 1; s2.c0 = 0; s2.c1 = 2;
+
+    quadraticTest(s3, "3D");
+    quadraticTest(s2, "2D");
+    convergenceTest(s3, "3D");
+    convergenceTest(s2, "2D");
+    densityTest(s3, "3D");
+    densityTest(s2, "2D");
+
+    Info<< "testOperators: " << nFailed << " failed" << endl;
+    return nFailed ? 1 : 0;
+}
