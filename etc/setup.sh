@@ -15,15 +15,54 @@
 #     Idempotent: a second call only checks and returns within a second.
 #
 # Usage
-#     etc/setup.sh          (called by Allrun, Alltest and Allwmake)
+#     etc/setup.sh              (called by Allrun, Alltest and Allwmake)
+#     etc/setup.sh --paraview   the same, plus ParaView for
+#                               tests/paraview/Alltest-paraview (Debian
+#                               packages paraview, python3-paraview, xvfb;
+#                               installed only when missing)
 #------------------------------------------------------------------------------
 set -euo pipefail
+
+withParaview=
+for arg in "$@"
+do
+    case "$arg" in
+        --paraview) withParaview=1 ;;
+        *) echo "Usage: etc/setup.sh [--paraview]" 1>&2; exit 2 ;;
+    esac
+done
 
 projectDir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 thirdParty="$projectDir/ThirdParty"
 stamp="$thirdParty/.setup-done"
 
 say() { echo "setup: $*"; }
+
+# Optional ParaView (before the early exits below, which concern OpenFOAM)
+if [ -n "$withParaview" ]
+then
+    pvNeed=()
+    for pkg in paraview python3-paraview xvfb
+    do
+        dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" \
+            || pvNeed+=("$pkg")
+    done
+    if [ "${#pvNeed[@]}" -gt 0 ]
+    then
+        pvRoot=(); [ "$(id -u)" = 0 ] || pvRoot=(sudo)
+        pvLog="$(mktemp /tmp/cpmSetupParaview.XXXXXX)"
+        say "installing ${pvNeed[*]} (about a minute)"
+        if ! { "${pvRoot[@]}" apt-get update -qq \
+               && DEBIAN_FRONTEND=noninteractive "${pvRoot[@]}" \
+                  apt-get install -y -qq "${pvNeed[@]}"; } > "$pvLog" 2>&1
+        then
+            say "installing ${pvNeed[*]} failed; the end of its log ($pvLog):"
+            tail -20 "$pvLog" 1>&2
+            exit 1
+        fi
+        rm -f "$pvLog"
+    fi
+fi
 
 # An already sourced ESI OpenFOAM with headers and wmake: use it as it is.
 if [ -n "${WM_PROJECT_DIR:-}" ] \
@@ -40,7 +79,7 @@ then
     exit 0
 fi
 
-if [ -f "$stamp" ] && [ -x "$thirdParty/OpenFOAM/wmake/platforms/linux64Gcc/dirToString" ] \
+if [ -f "$stamp" ] && ls "$thirdParty"/OpenFOAM/platforms/tools/*/wmkdepend >/dev/null 2>&1 \
    && command -v foamDictionary >/dev/null 2>&1
 then
     exit 0
@@ -116,7 +155,7 @@ fi
     export FOAM_INST_DIR="$thirdParty"
     source etc/bashrc >/dev/null 2>&1
     set -eu
-    if [ ! -x wmake/platforms/linux64Gcc/dirToString ]
+    if ! ls platforms/tools/*/wmkdepend >/dev/null 2>&1
     then
         say "building wmake"
         wmake/src/Allmake >/dev/null

@@ -15,6 +15,7 @@ const Foam::Enum<Foam::cpm::taylorOperators::shiftType>
 Foam::cpm::taylorOperators::shiftTypeNames
 ({
     { shiftType::minNeighbour, "minNeighbour" },
+    { shiftType::minNeighbourEverywhere, "minNeighbourEverywhere" },
     { shiftType::none, "none" },
 });
 
@@ -197,6 +198,11 @@ void Foam::cpm::taylorOperators::update
     gradCoeff_.resize(nbr.nPairs());
     lapCoeff_.resize(nbr.nPairs());
     level_.resize(n);
+    if (shiftMask_.size() != n)
+    {
+        shiftMask_.resize(n);
+        shiftMask_ = char(1);
+    }
 
     const bool threeD = (space_.nDims == 3);
 
@@ -245,6 +251,29 @@ void Foam::cpm::taylorOperators::update
     count_[FIRST] = c1;
     count_[REDUCED] = c2;
     count_[FULL] = c3;
+}
+
+
+void Foam::cpm::taylorOperators::setShiftMask
+(
+    const boolList& isFree,
+    const neighbourList& nbr
+)
+{
+    const label n = isFree.size();
+    shiftMask_.resize(n);
+    const bool all = (shift_ == shiftType::minNeighbourEverywhere);
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        bool ok = !isFree[i];
+        for (label k = nbr.begin(i); ok && k < nbr.end(i); ++k)
+        {
+            ok = !isFree[nbr[k]];
+        }
+        shiftMask_[i] = all || ok;
+    }
 }
 
 

@@ -23,7 +23,16 @@ Description
     is O(1) and its condition number means the same at every spacing.
 
     The pressure gradient uses p_i' = min(p_j, j within r_e, i included),
-    Eq. (9), when gradientShift is minNeighbour (default), or p_i' = p_i.
+    Eq. (9). The shift adds (p_i - p_i') sum_j a_ij to the exact gradient:
+    nothing where the stencil is full and symmetric, a repulsive
+    regularisation where it is mildly irregular, but a force of the order
+    of the hydrostatic gradient itself where the stencil is one-sided. So
+    gradientShift minNeighbour (default) applies it only at particles off
+    the free surface whose neighbours are all off it too, and uses
+    p_i' = p_i at and next to the free surface. Measured on a tank at rest
+    (3D, L0 = 0.01 m, d = 0.15 m, dt = 2 ms, 0.1 s): U max 0.0019 m/s with
+    minNeighbour, 0.30 m/s with the shift everywhere (minNeighbourEverywhere,
+    the literal Eq. 9), 0.0019 m/s with none.
 
     Fallback. Where the normal matrix is singular or ill-conditioned (few or
     coplanar neighbours: splashes, jets, corners) the stencil is reduced
@@ -45,7 +54,7 @@ Usage
     \verbatim
     operators
     {
-        gradientShift   minNeighbour;   // minNeighbour (Eq. 9) | none
+        gradientShift   minNeighbour;   // minNeighbour | minNeighbourEverywhere | none
         minRcond        1e-6;           // fallback threshold
     }
     \endverbatim
@@ -63,6 +72,7 @@ SourceFiles
 #include "vectorField.H"
 #include "scalarField.H"
 #include "Enum.H"
+#include "boolList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -88,7 +98,7 @@ public:
         FULL = 3
     };
 
-    enum class shiftType { minNeighbour, none };
+    enum class shiftType { minNeighbour, minNeighbourEverywhere, none };
 
     static const Enum<shiftType> shiftTypeNames;
 
@@ -117,6 +127,9 @@ private:
 
         //- Number of fluid particles at each level, last update
         label count_[4];
+
+        //- Particles whose gradient uses the shift (see setShiftMask)
+        DynamicList<char> shiftMask_;
 
 
     // Private Member Functions
@@ -153,6 +166,10 @@ public:
             const UList<label>& kind,
             const neighbourList& nbr
         );
+
+        //- Allow the min-shift only at particles off the free surface whose
+        //  neighbours are all off it too
+        void setShiftMask(const boolList& isFree, const neighbourList& nbr);
 
         level stencil(const label i) const
         {
@@ -209,7 +226,7 @@ inline Foam::vector Foam::cpm::taylorOperators::grad
     const label b = nbr.begin(i), e = nbr.end(i);
 
     scalar fShift = f[i];
-    if (shift_ == shiftType::minNeighbour)
+    if (shift_ != shiftType::none && shiftMask_[i])
     {
         for (label k = b; k < e; ++k)
         {

@@ -212,7 +212,10 @@ Foam::solverPerformance Foam::cpm::BiCGStab::solve
         conv = converged(res, res0, nIter);
     }
 
-    return solverPerformance(typeName, fieldName_, res0, res, nIter, conv, false);
+    return solverPerformance
+    (
+        typeName, fieldName_, res0, res, nIter, conv, false
+    );
 }
 
 

@@ -1,0 +1,83 @@
+/*---------------------------------------------------------------------------*\
+  cpmSloshFoam: Consistent Particle Method for violent sloshing
+-------------------------------------------------------------------------------
+License
+    This file is part of cpmSloshFoam.
+
+Application
+    cpmSloshFoam
+
+Group
+    grpMultiphaseSolvers
+
+Description
+    Incompressible free-surface flow in (moving) tanks with the 3D
+    Consistent Particle Method (Luo, Koh & Bai): Lagrangian particles, a
+    predictor-corrector with a pressure Poisson equation, Taylor-series
+    least-squares operators and the spoke free-surface test.
+
+    The case is read from system/ and constant/ (see README); the cloud is
+    written at every write time to <time>/lagrangian/cpmCloud, which
+    ParaView's OpenFOAM reader opens with the tank outline in
+    constant/polyMesh (paraview case.foam). startFrom latestTime continues
+    from the cloud of the latest time folder.
+
+    On numerical trouble the run writes the current state and exits with
+    status 1.
+
+\*---------------------------------------------------------------------------*/
+
+#include "argList.H"
+#include "Time.H"
+
+using namespace Foam;
+#include "cpmSolver.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Consistent Particle Method solver for violent sloshing in tanks"
+    );
+    argList::noParallel();
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+
+    cpm::cpmSolver cpm(runTime);
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.run())
+    {
+        cpm.setDeltaT();
+
+        ++runTime;
+
+        Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        if (!cpm.evolve())
+        {
+            runTime.writeNow();
+            Info<< nl << "--> cpmSloshFoam: " << cpm.troubleMessage().c_str()
+                << nl << "    The state at this time was written to "
+                << runTime.timePath() << nl << endl;
+            Serr<< "--> cpmSloshFoam: " << cpm.troubleMessage().c_str()
+                << endl;
+            return 1;
+        }
+
+        runTime.write();
+
+        runTime.printExecutionTime(Info);
+    }
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //

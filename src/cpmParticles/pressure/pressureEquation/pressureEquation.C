@@ -1,0 +1,188 @@
+/*---------------------------------------------------------------------------*\
+  cpmSloshFoam: Consistent Particle Method for violent sloshing
+-------------------------------------------------------------------------------
+License
+    This file is part of cpmSloshFoam.
+
+\*---------------------------------------------------------------------------*/
+
+#include "pressureEquation.H"
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::cpm::pressureEquation::assemble
+(
+    const vectorField& x,
+    const UList<label>& kind,
+    const boolList& isFree,
+    const neighbourList& nbr,
+    const taylorOperators& ops,
+    const densityWeight& weight,
+    const scalarField& rhoStar,
+    const scalar rho0,
+    const scalar dt,
+    const vector& g,
+    const vectorField& wallAcc
+)
+{
+    const label n = x.size();
+    rowOf_.resize(n);
+
+    particleOf_.clear();
+
+    // Rows: fluid with a Laplacian off the free surface; wall with fluid
+    // neighbours
+    nFluidRows_ = 0;
+    nWallRows_ = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        bool row = false;
+        if (kind[i] == FLUID)
+        {
+            row = !isFree[i] && ops.hasLaplacian(i);
+            if (row) ++nFluidRows_;
+        }
+        else
+        {
+            for (label k = nbr.begin(i); k < nbr.end(i); ++k)
+            {
+                if (kind[nbr[k]] == FLUID)
+                {
+                    row = true;
+                    ++nWallRows_;
+                    break;
+                }
+            }
+        }
+        rowOf_[i] = row ? particleOf_.size() : -1;
+        if (row) particleOf_.append(i);
+    }
+
+    const label nRows = particleOf_.size();
+    rowSize_.resize(nRows);
+
+    #pragma omp parallel for schedule(static)
+    for (label r = 0; r < nRows; ++r)
+    {
+        const label i = particleOf_[r];
+        label s = 1;
+        for (label k = nbr.begin(i); k < nbr.end(i); ++k)
+        {
+            const label j = nbr[k];
+            if (rowOf_[j] < 0) continue;
+            // Wall rows couple only to fluid
+            if (kind[i] == WALL && kind[j] != FLUID) continue;
+            ++s;
+        }
+        rowSize_[r] = s;
+    }
+
+    A_.setPattern(nRows, rowSize_);
+    b_.resize(nRows);
+    x_.resize(nRows);
+
+    label* cols = A_.colsData();
+    scalar* vals = A_.valsData();
+    const DynamicList<label>& start = A_.rowStarts();
+    const DynamicList<scalar>& lap = ops.lapCoeff();
+
+    const scalar invDt2 = 1.0/(dt*dt);
+    const scalar invL02 = 1.0/(space_.L0*space_.L0);
+
+    #pragma omp parallel for schedule(static)
+    for (label r = 0; r < nRows; ++r)
+    {
+        const label i = particleOf_[r];
+        label e = start[r];
+        cols[e] = r;
+        const label diagE = e;
+        ++e;
+        scalar diag = 0;
+
+        if (kind[i] == FLUID)
+        {
+            for (label k = nbr.begin(i); k < nbr.end(i); ++k)
+            {
+                const label j = nbr[k];
+                diag -= lap[k];
+                const label rj = rowOf_[j];
+                if (rj >= 0)
+                {
+                    cols[e] = rj;
+                    vals[e] = lap[k];
+                    ++e;
+                }
+            }
+            vals[diagE] = diag;
+            b_[r] = rhoStar[i]*invDt2*(rho0 - rhoStar[i])/rho0;
+        }
+        else
+        {
+            scalar sumW = 0;
+            for (label k = nbr.begin(i); k < nbr.end(i); ++k)
+            {
+                const label j = nbr[k];
+                if (kind[j] == FLUID)
+                {
+                    sumW += weight(mag(x[j] - x[i]));
+                }
+            }
+            const scalar s = invL02/sumW;
+            const vector ga(g - wallAcc[i]);
+            scalar rhs = 0;
+            for (label k = nbr.begin(i); k < nbr.end(i); ++k)
+            {
+                const label j = nbr[k];
+                if (kind[j] != FLUID) continue;
+                const scalar W = weight(mag(x[j] - x[i]));
+                rhs += W*(ga & (x[i] - x[j]));
+                const label rj = rowOf_[j];
+                if (rj >= 0)
+                {
+                    cols[e] = rj;
+                    vals[e] = -W*s;
+                    ++e;
+                }
+            }
+            vals[diagE] = invL02;
+            b_[r] = rho0*rhs*s;
+        }
+    }
+
+    A_.finalise();
+}
+
+
+Foam::solverPerformance Foam::cpm::pressureEquation::solve
+(
+    cpmLinearSolver& solver,
+    scalarField& p
+)
+{
+    const label nRows = particleOf_.size();
+
+    #pragma omp parallel for schedule(static)
+    for (label r = 0; r < nRows; ++r)
+    {
+        x_[r] = p[particleOf_[r]];
+    }
+
+    solverPerformance perf = solver.solve(A_, x_, b_);
+
+    // Wall pressure is not cut at zero above the free surface: the
+    // negative extrapolation keeps the Taylor gradient of the surface
+    // particles next to a wall consistent (cutting it made a tank at rest
+    // unstable: U max 0.08 m/s after 10 steps instead of 0.002 m/s)
+    const label n = p.size();
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        const label r = rowOf_[i];
+        p[i] = (r >= 0) ? x_[r] : 0;
+    }
+
+    return perf;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,135 @@
+/*---------------------------------------------------------------------------*\
+  cpmSloshFoam: Consistent Particle Method for violent sloshing
+-------------------------------------------------------------------------------
+License
+    This file is part of cpmSloshFoam.
+
+Class
+    Foam::cpm::pressureEquation
+
+Description
+    The pressure Poisson equation of the corrector step, paper Eq. (3),
+
+        lap p_i = rho*_i/dt^2 (rho0 - rho*_i)/rho0,
+
+    assembled as one sparse system over the fluid particles that have a
+    Laplacian stencil and are not on the free surface, and the wall
+    particles next to fluid. Free-surface, isolated and first-order-only
+    fluid particles are Dirichlet, p = 0, and leave the system.
+
+    Wall particles (generalised wall condition, Adami, Hu & Adams 2012,
+    J. Comput. Phys. 231:7057, Eq. 27) take part implicitly:
+
+        p_w = sum_f W_wf p_f / sum_f W_wf
+            + rho0 (g - a_w) . sum_f W_wf (x_w - x_f) / sum_f W_wf,
+
+    over the fluid neighbours f of w, W the density weight of Eq. (5) and
+    a_w the wall's acceleration. The wall pressure is thus the fluid's,
+    extrapolated along the hydrostatic gradient of the accelerated frame,
+    so the Taylor gradient at a fluid particle next to a wall sees a
+    pressure field that is consistent to first order across the wall:
+    hydrostatics is exact, and fluid pressed against a wall raises its own
+    density and pressure and is pushed back, which stops penetration.
+    Solving the wall rows together with the fluid ones (rather than
+    extrapolating after the solve) keeps this consistent within the step.
+    Wall rows are scaled by 1/L0^2 to match the fluid rows.
+
+SourceFiles
+    pressureEquation.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef cpm_pressureEquation_H
+#define cpm_pressureEquation_H
+
+#include "cpmSparseMatrix.H"
+#include "cpmLinearSolver.H"
+#include "taylorOperators.H"
+#include "densityWeight.H"
+#include "boolList.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace cpm
+{
+
+/*---------------------------------------------------------------------------*\
+                      Class pressureEquation Declaration
+\*---------------------------------------------------------------------------*/
+
+class pressureEquation
+{
+    // Private Data
+
+        const spaceInfo& space_;
+
+        cpmSparseMatrix A_;
+
+        scalarField b_;
+        scalarField x_;
+
+        //- Row of each particle, -1 for Dirichlet (p = 0) particles
+        DynamicList<label> rowOf_;
+
+        //- Particle of each row
+        DynamicList<label> particleOf_;
+
+        DynamicList<label> rowSize_;
+
+        label nFluidRows_;
+        label nWallRows_;
+
+
+public:
+
+    // Constructors
+
+        explicit pressureEquation(const spaceInfo& space)
+        :
+            space_(space),
+            nFluidRows_(0),
+            nWallRows_(0)
+        {}
+
+
+    // Member Functions
+
+        //- Assemble the system for the current positions
+        void assemble
+        (
+            const vectorField& x,
+            const UList<label>& kind,
+            const boolList& isFree,
+            const neighbourList& nbr,
+            const taylorOperators& ops,
+            const densityWeight& weight,
+            const scalarField& rhoStar,
+            const scalar rho0,
+            const scalar dt,
+            const vector& g,
+            const vectorField& wallAcc
+        );
+
+        //- Solve with the previous pressure as the initial guess; p of
+        //  Dirichlet particles is set to 0
+        solverPerformance solve(cpmLinearSolver& solver, scalarField& p);
+
+        label nRows() const { return A_.n(); }
+        label nFluidRows() const { return nFluidRows_; }
+        label nWallRows() const { return nWallRows_; }
+
+        const cpmSparseMatrix& matrix() const { return A_; }
+        const scalarField& source() const { return b_; }
+};
+
+
+} // End namespace cpm
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,585 @@
+/*---------------------------------------------------------------------------*\
+  cpmSloshFoam: Consistent Particle Method for violent sloshing
+-------------------------------------------------------------------------------
+License
+    This file is part of cpmSloshFoam.
+
+\*---------------------------------------------------------------------------*/
+
+#include "cpmSolver.H"
+#include "tankOutlineMesh.H"
+#include "dimensionedScalar.H"
+#include "OSspecific.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::scalar Foam::cpm::cpmSolver::readPositive
+(
+    const dictionary& dict,
+    const word& key
+)
+{
+    const scalar v = dict.get<scalar>(key);
+    if (!(v > 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' is " << v
+            << ": expected a positive value" << exit(FatalIOError);
+    }
+    return v;
+}
+
+
+Foam::scalar Foam::cpm::cpmSolver::lap
+(
+    std::chrono::steady_clock::time_point& t0
+)
+{
+    const auto t1 = std::chrono::steady_clock::now();
+    const scalar s = std::chrono::duration<double>(t1 - t0).count();
+    t0 = t1;
+    return s;
+}
+
+
+void Foam::cpm::cpmSolver::setTrouble(const string& what, const label i)
+{
+    OStringStream os;
+    os  << what << " at time step " << stepIndex_
+        << ", time " << runTime_.timeName();
+    if (i >= 0)
+    {
+        os  << ", particle " << i
+            << " (" << (cloud_.kind()[i] == WALL ? "wall" : "fluid")
+            << ", position " << cloud_.positions()[i]
+            << ", U " << cloud_.U()[i] << ", p " << cloud_.p()[i] << ")";
+    }
+    trouble_ = os.str();
+}
+
+
+void Foam::cpm::cpmSolver::generateParticles()
+{
+    DynamicList<point> fluidPts, wallPts;
+    tank_->generate(fluid_(), nWallLayers_, fluidPts, wallPts);
+
+    if (fluidPts.empty())
+    {
+        FatalIOErrorInFunction(fluid_->dict())
+            << "Entry 'fluid': the region holds no particle at spacing "
+            << space_.L0 << exit(FatalIOError);
+    }
+
+    const label nF = fluidPts.size();
+    const label n = nF + wallPts.size();
+    cloud_.setSize(n);
+
+    vectorField& x = cloud_.positions();
+    labelField& kind = cloud_.kind();
+    scalarField& p = cloud_.p();
+
+    // Hydrostatic initial guess for the first pressure solve
+    const scalar zs = fluid_->surfaceHeight();
+    const scalar gMag = mag(g_.value());
+
+    for (label i = 0; i < n; ++i)
+    {
+        x[i] = (i < nF) ? fluidPts[i] : wallPts[i - nF];
+        kind[i] = (i < nF) ? FLUID : WALL;
+        p[i] = rho0_*gMag*max(zs - x[i].z(), scalar(0));
+    }
+    cloud_.U() = Zero;
+    cloud_.rho() = rho0_;
+    cloud_.freeSurface() = 0;
+}
+
+
+bool Foam::cpm::cpmSolver::updateGeometry()
+{
+    auto t0 = std::chrono::steady_clock::now();
+
+    const vectorField& x = cloud_.positions();
+    const labelField& kind = cloud_.kind();
+
+    const label runaway = search_.build(x, re_, nbr_);
+    if (runaway >= 0)
+    {
+        setTrouble("a particle flew far away from the others", runaway);
+        return false;
+    }
+    timings_.neighbours = lap(t0);
+
+    weight_.density(x, nbr_, mass_, cloud_.rho());
+    freeSurface_->detect(x, kind, nbr_, isFree_);
+    timings_.freeSurface = lap(t0);
+
+    ops_.update(x, kind, nbr_);
+    ops_.setShiftMask(isFree_, nbr_);
+
+    // Isolated particles: no neighbour at all, or no usable stencil
+    label nIso = 0;
+    labelField& fsOut = cloud_.freeSurface();
+    for (label i = 0; i < nFluid_; ++i)
+    {
+        if (ops_.stencil(i) == taylorOperators::NONE) ++nIso;
+        fsOut[i] = isFree_[i];
+    }
+    nIsolated_ = nIso;
+    timings_.operators = lap(t0);
+
+    return true;
+}
+
+
+bool Foam::cpm::cpmSolver::checkState()
+{
+    const vectorField& x = cloud_.positions();
+    const vectorField& U = cloud_.U();
+    const scalarField& p = cloud_.p();
+    const label n = x.size();
+
+    label bad = -1;
+    #pragma omp parallel for schedule(static) reduction(max:bad)
+    for (label i = 0; i < n; ++i)
+    {
+        const vector& xi = x[i];
+        const vector& ui = U[i];
+        if
+        (
+            !std::isfinite(xi.x()) || !std::isfinite(xi.y())
+         || !std::isfinite(xi.z()) || !std::isfinite(ui.x())
+         || !std::isfinite(ui.y()) || !std::isfinite(ui.z())
+         || !std::isfinite(p[i])
+        )
+        {
+            bad = max(bad, i);
+        }
+    }
+    if (bad >= 0)
+    {
+        setTrouble("non-finite position, velocity or pressure", bad);
+        return false;
+    }
+
+    label out = -1;
+    #pragma omp parallel for schedule(static) reduction(max:out)
+    for (label i = 0; i < nFluid_; ++i)
+    {
+        if (!tank_->inside(x[i]))
+        {
+            out = max(out, i);
+        }
+    }
+    if (out >= 0)
+    {
+        setTrouble("a fluid particle left the tank", out);
+        return false;
+    }
+    return true;
+}
+
+
+void Foam::cpm::cpmSolver::writeOutline() const
+{
+    const fileName meshDir(runTime_.path()/runTime_.constant()/"polyMesh");
+    if (!isFile(meshDir/"faces"))
+    {
+        tank_->outline().write(runTime_);
+        Info<< "Wrote the tank outline to " << meshDir << nl;
+    }
+    tankOutlineMesh::writeCaseFoam(runTime_);
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::cpm::cpmSolver::cpmSolver(Time& runTime)
+:
+    runTime_(runTime),
+    cpmDict_
+    (
+        IOobject
+        (
+            "cpmProperties",
+            runTime.constant(),
+            runTime,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    ),
+    tankDict_
+    (
+        IOobject
+        (
+            "tankProperties",
+            runTime.constant(),
+            runTime,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    ),
+    transportDict_
+    (
+        IOobject
+        (
+            "transportProperties",
+            runTime.constant(),
+            runTime,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    ),
+    solutionDict_
+    (
+        IOobject
+        (
+            "fvSolution",
+            runTime.system(),
+            runTime,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    ),
+    g_
+    (
+        IOobject
+        (
+            "g",
+            runTime.constant(),
+            runTime,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    ),
+    space_(),
+    rho0_(0),
+    nu_(0),
+    re_(0),
+    nWallLayers_(0),
+    tank_(),
+    fluid_(),
+    weight_
+    (
+        (space_.read(cpmDict_),
+         space_.L0 = readPositive(cpmDict_, "spacing"),
+         re_ = space_.L0
+            *cpmDict_.getOrDefault<scalar>("influenceRadius", 2.1)),
+        space_.nDims,
+        cpmDict_
+    ),
+    mass_(0),
+    search_(space_),
+    nbr_(),
+    ops_(space_, re_, cpmDict_),
+    freeSurface_
+    (
+        freeSurfaceModel::New(cpmDict_.subDict("freeSurface"), space_)
+    ),
+    ppe_(space_),
+    pSolver_
+    (
+        cpmLinearSolver::New
+        (
+            "p",
+            solutionDict_.subDict("solvers").subDict("p")
+        )
+    ),
+    cloud_(runTime, IOobject::READ_IF_PRESENT),
+    nFluid_(0),
+    nIsolated_(0),
+    stepIndex_(0),
+    adjustTimeStep_
+    (
+        runTime.controlDict().getOrDefault("adjustTimeStep", false)
+    ),
+    maxCo_(runTime.controlDict().getOrDefault<scalar>("maxCo", 0.2)),
+    maxDeltaT_
+    (
+        runTime.controlDict().getOrDefault<scalar>("maxDeltaT", GREAT)
+    )
+{
+    const scalar reByL0 = re_/space_.L0;
+    if (reByL0 < 1.5 || reByL0 > 4)
+    {
+        FatalIOErrorInFunction(cpmDict_)
+            << "Entry 'influenceRadius' is " << reByL0
+            << ": expected a value between 1.5 and 4 (units of spacing)"
+            << exit(FatalIOError);
+    }
+    if (adjustTimeStep_ && !(maxCo_ > 0))
+    {
+        FatalIOErrorInFunction(runTime.controlDict())
+            << "Entry 'maxCo' is " << maxCo_ << ": expected > 0"
+            << exit(FatalIOError);
+    }
+
+    rho0_ = dimensionedScalar("rho", dimDensity, transportDict_).value();
+    nu_ = dimensionedScalar("nu", dimViscosity, transportDict_).value();
+    if (!(rho0_ > 0))
+    {
+        FatalIOErrorInFunction(transportDict_)
+            << "Entry 'rho' is " << rho0_ << ": expected > 0"
+            << exit(FatalIOError);
+    }
+    if (nu_ < 0)
+    {
+        FatalIOErrorInFunction(transportDict_)
+            << "Entry 'nu' is " << nu_ << ": expected >= 0"
+            << exit(FatalIOError);
+    }
+
+    // Wall layers: a fluid particle half a spacing from the wall sees
+    // r_e - L0/2 into it
+    const label autoLayers = label(std::ceil(reByL0 - 0.5 - 1e-9));
+    {
+        const entry* ePtr = cpmDict_.findEntry("wallLayers", keyType::LITERAL);
+        const bool isAuto =
+            ePtr && ePtr->isStream() && ePtr->stream().size()
+         && ePtr->stream()[0].isWord()
+         && ePtr->stream()[0].wordToken() == "auto";
+
+        if (!ePtr || isAuto)
+        {
+            nWallLayers_ = autoLayers;
+        }
+        else
+        {
+            nWallLayers_ = cpmDict_.get<label>("wallLayers");
+            if (nWallLayers_ < 1)
+            {
+                FatalIOErrorInFunction(cpmDict_)
+                    << "Entry 'wallLayers' is " << nWallLayers_
+                    << ": expected auto or a positive integer"
+                    << exit(FatalIOError);
+            }
+        }
+    }
+
+    if (space_.twoD())
+    {
+        g_.value()[space_.normal] = 0;
+    }
+
+    tank_ = tankShape::New(tankDict_.subDict("tank"), space_);
+    fluid_.reset(new fluidRegion(tankDict_.subDict("fluid"), tank_->bounds()));
+
+    mass_ = rho0_/weight_.latticeSum(space_.L0, space_.nDims);
+
+    if (cloud_.wasRead())
+    {
+        Info<< "Restart: read " << cloud_.size() << " particles from "
+            << runTime.timeName()/"lagrangian"/cloud_.cloudName() << nl;
+    }
+    else
+    {
+        generateParticles();
+    }
+
+    const labelField& kind = cloud_.kind();
+    nFluid_ = 0;
+    forAll(kind, i)
+    {
+        if (kind[i] == FLUID)
+        {
+            if (nFluid_ != i)
+            {
+                FatalErrorInFunction
+                    << "The cloud must list the fluid particles first:"
+                    << " particle " << i << " is fluid after a wall one"
+                    << exit(FatalError);
+            }
+            ++nFluid_;
+        }
+    }
+
+    // Log the active models
+    Info<< nl << "cpmSloshFoam: Consistent Particle Method, "
+        << space_.nDims << "D";
+    if (space_.twoD())
+    {
+        Info<< " (plane normal " << vector::componentNames[space_.normal]
+            << ")";
+    }
+    Info<< nl
+        << "    spacing L0 = " << space_.L0 << " m, r_e = " << reByL0
+        << " L0, wall layers " << nWallLayers_ << nl
+        << "    fluid: rho = " << rho0_ << " kg/m^3, ";
+    if (nu_ > 0)
+    {
+        Info<< "viscosity on (nu = " << nu_ << " m^2/s)" << nl;
+    }
+    else
+    {
+        Info<< "viscosity off (nu = 0)" << nl;
+    }
+    Info<< "    gravity " << g_.value() << " m/s^2" << nl
+        << "    density weight: alpha_d = " << weight_.alphaD()
+        << ", sigma = " << weight_.sigma() << ", particle mass "
+        << mass_ << " kg" << nl << "    ";
+    tank_->writeInfo(Info);
+    Info<< "    ";
+    freeSurface_->writeInfo(Info);
+    Info<< nl << "    ";
+    ops_.writeInfo(Info);
+    Info<< "    pressure: " << pSolver_->type() << " ("
+        << solutionDict_.subDict("solvers").subDict("p").getOrDefault<word>
+           ("preconditioner", "ILU0")
+        << "), wall particles implicit (generalised wall pressure)" << nl
+        << "    time step: "
+        << (adjustTimeStep_ ? "adjustable, maxCo " : "fixed")
+        << (adjustTimeStep_ ? Foam::name(maxCo_) : word()) << nl
+        << "    particles: " << nFluid_ << " fluid, "
+        << cloud_.size() - nFluid_ << " wall" << nl << endl;
+
+    wallAcc_.setSize(cloud_.size(), Zero);
+
+    writeOutline();
+
+    if (!updateGeometry())
+    {
+        FatalErrorInFunction
+            << "Initial particles: " << trouble_ << exit(FatalError);
+    }
+
+    if (!cloud_.wasRead())
+    {
+        // The initial state, so that a run can restart from its start
+        runTime_.writeNow();
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::cpm::cpmSolver::maxFluidSpeed() const
+{
+    const vectorField& U = cloud_.U();
+    scalar umax = 0;
+    #pragma omp parallel for schedule(static) reduction(max:umax)
+    for (label i = 0; i < nFluid_; ++i)
+    {
+        umax = max(umax, magSqr(U[i]));
+    }
+    return std::sqrt(umax);
+}
+
+
+void Foam::cpm::cpmSolver::setDeltaT()
+{
+    const scalar umax = maxFluidSpeed();
+    const scalar dt0 = runTime_.deltaTValue();
+
+    if (adjustTimeStep_)
+    {
+        const scalar dtCo = (umax > SMALL) ? maxCo_*space_.L0/umax : GREAT;
+        const scalar dt = min(min(dtCo, 1.2*dt0), maxDeltaT_);
+        runTime_.setDeltaT(dt);
+    }
+
+    Info<< "Courant Number max: "
+        << umax*runTime_.deltaTValue()/space_.L0
+        << " (U max " << umax << " m/s)" << nl;
+}
+
+
+bool Foam::cpm::cpmSolver::evolve()
+{
+    ++stepIndex_;
+    const scalar dt = runTime_.deltaTValue();
+    const label n = cloud_.size();
+    vectorField& x = cloud_.positions();
+    vectorField& U = cloud_.U();
+    scalarField& p = cloud_.p();
+    const labelField& kind = cloud_.kind();
+    const vector g(g_.value());
+
+    auto t0 = std::chrono::steady_clock::now();
+
+    // 1. Predictor, viscous term from the previous step's operators
+    Ustar_.resize(n);
+    const bool viscous = (nu_ > 0);
+    const scalar nu = nu_;
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < nFluid_; ++i)
+    {
+        vector a(g);
+        if (viscous)
+        {
+            a += nu*ops_.laplacian(i, nbr_, U);
+        }
+        Ustar_[i] = space_.project(U[i] + dt*a);
+    }
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < nFluid_; ++i)
+    {
+        U[i] = Ustar_[i];
+        x[i] += dt*Ustar_[i];
+    }
+    scalar tUpdate = lap(t0);
+
+    // 2-4. Neighbours, density, free surface, operators at x*
+    if (!updateGeometry())
+    {
+        return false;
+    }
+    t0 = std::chrono::steady_clock::now();
+
+    // 5. Pressure Poisson equation
+    ppe_.assemble
+    (
+        x, kind, isFree_, nbr_, ops_, weight_, cloud_.rho(),
+        rho0_, dt, g, wallAcc_
+    );
+    solverPerformance perf = ppe_.solve(pSolver_(), p);
+    perf.print(Info.masterStream(0));
+    timings_.pressure = lap(t0);
+
+    if (!perf.converged())
+    {
+        setTrouble
+        (
+            "the pressure solver did not converge (" + perf.solverName()
+          + ", final residual " + Foam::name(perf.finalResidual())
+          + ", " + Foam::name(perf.nIterations()) + " iterations)",
+            -1
+        );
+        return false;
+    }
+
+    // 6. Corrector
+    const scalar dtByRho = dt/rho0_;
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < nFluid_; ++i)
+    {
+        const vector dU(space_.project(-dtByRho*ops_.grad(i, nbr_, p)));
+        U[i] += dU;
+        x[i] += dt*dU;
+    }
+    timings_.update = tUpdate + lap(t0);
+
+    label nFree = 0;
+    for (label i = 0; i < nFluid_; ++i)
+    {
+        if (isFree_[i]) ++nFree;
+    }
+
+    Info<< "cpm: fluid " << nFluid_ << ", wall " << n - nFluid_
+        << ", free surface " << nFree << ", isolated " << nIsolated_
+        << ", operator fallbacks "
+        << ops_.count(taylorOperators::REDUCED) << " reduced "
+        << ops_.count(taylorOperators::FIRST) << " first-order "
+        << ops_.count(taylorOperators::NONE) << " none"
+        << ", PPE rows " << ppe_.nFluidRows() << " fluid "
+        << ppe_.nWallRows() << " wall" << nl
+        << "Timing [s]: neighbours " << timings_.neighbours
+        << " operators " << timings_.operators
+        << " freeSurface " << timings_.freeSurface
+        << " pressure " << timings_.pressure
+        << " update " << timings_.update << nl;
+
+    return checkState();
+}
+
+
+// ************************************************************************* //

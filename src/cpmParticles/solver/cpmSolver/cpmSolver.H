@@ -1,0 +1,218 @@
+/*---------------------------------------------------------------------------*\
+  cpmSloshFoam: Consistent Particle Method for violent sloshing
+-------------------------------------------------------------------------------
+License
+    This file is part of cpmSloshFoam.
+
+Class
+    Foam::cpm::cpmSolver
+
+Description
+    The Consistent Particle Method of Luo, Koh & Bai (paper Section 2):
+    reads the case, owns the particles and every model, and advances one
+    time step with the predictor-corrector scheme of Section 2.1:
+
+      1. predictor: v* = v + dt (g + nu lap v), x* = x + dt v*
+         (nu lap v from the previous step's operators; off when nu = 0)
+      2. neighbours at x* (cell-linked list, radius r_e)
+      3. density rho* (Eq. 4), free-surface recognition (Section 2.3)
+      4. Taylor operators at x* (Eqs. 7-11)
+      5. pressure Poisson equation (Eq. 3) with wall particles implicit
+      6. corrector: v = v* - dt/rho0 grad p, x = x* - dt^2/rho0 grad p
+
+    Numerical trouble (non-finite values, a fluid particle outside the
+    tank, a runaway particle, a pressure solve that does not converge) is
+    detected every step; evolve() then returns false with the step, time
+    and particle in troubleMessage().
+
+Usage
+    Dictionaries read (see README):
+    \table
+        File                          | Entries
+        constant/transportProperties  | rho, nu
+        constant/g                    | value
+        constant/cpmProperties        | dimensions, planeNormal, spacing,
+                                        influenceRadius, wallLayers,
+                                        freeSurface{}, operators{},
+                                        densityWeight{}
+        constant/tankProperties       | tank{}, fluid{}
+        system/fvSolution             | solvers{p{}}
+        system/controlDict            | adjustTimeStep, maxCo, maxDeltaT
+    \endtable
+
+SourceFiles
+    cpmSolver.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef cpm_cpmSolver_H
+#define cpm_cpmSolver_H
+
+#include "cpmTypes.H"
+#include "cellLinkedList.H"
+#include "densityWeight.H"
+#include "taylorOperators.H"
+#include "freeSurfaceModel.H"
+#include "pressureEquation.H"
+#include "cpmLinearSolver.H"
+#include "tankShape.H"
+#include "fluidRegion.H"
+#include "cpmCloudFields.H"
+#include "IOdictionary.H"
+#include "uniformDimensionedFields.H"
+#include <chrono>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace cpm
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class cpmSolver Declaration
+\*---------------------------------------------------------------------------*/
+
+class cpmSolver
+{
+public:
+
+    //- Wall-clock seconds of the parts of a step
+    struct timings
+    {
+        scalar neighbours = 0;
+        scalar operators = 0;
+        scalar freeSurface = 0;
+        scalar pressure = 0;
+        scalar update = 0;
+    };
+
+
+private:
+
+    // Private Data
+
+        Time& runTime_;
+
+        IOdictionary cpmDict_;
+        IOdictionary tankDict_;
+        IOdictionary transportDict_;
+        IOdictionary solutionDict_;
+        uniformDimensionedVectorField g_;
+
+        spaceInfo space_;
+
+        scalar rho0_;
+        scalar nu_;
+
+        //- Influence radius [m]
+        scalar re_;
+
+        label nWallLayers_;
+
+        autoPtr<tankShape> tank_;
+        autoPtr<fluidRegion> fluid_;
+
+        densityWeight weight_;
+
+        //- Particle mass, Eq. (6)
+        scalar mass_;
+
+        cellLinkedList search_;
+        neighbourList nbr_;
+
+        taylorOperators ops_;
+
+        autoPtr<freeSurfaceModel> freeSurface_;
+
+        pressureEquation ppe_;
+
+        autoPtr<cpmLinearSolver> pSolver_;
+
+        //- The particles (registered for output)
+        cpmCloudFields cloud_;
+
+        // Work arrays (grown, never shrunk)
+
+            boolList isFree_;
+            vectorField Ustar_;
+            vectorField wallAcc_;
+
+        label nFluid_;
+        label nIsolated_;
+        label stepIndex_;
+
+        bool adjustTimeStep_;
+        scalar maxCo_;
+        scalar maxDeltaT_;
+
+        timings timings_;
+
+        string trouble_;
+
+
+    // Private Member Functions
+
+        //- Read and check a positive scalar
+        static scalar readPositive(const dictionary& dict, const word& key);
+
+        //- Create the particles from the tank and fluid region
+        void generateParticles();
+
+        //- Neighbours, density, free surface and operators at the current
+        //  positions; false on a runaway particle
+        bool updateGeometry();
+
+        //- Non-finite values, fluid outside the tank; false on trouble
+        bool checkState();
+
+        //- Record trouble at particle i
+        void setTrouble(const string& what, const label i);
+
+        //- Write constant/polyMesh and case.foam if not there
+        void writeOutline() const;
+
+        //- Elapsed seconds since t0, and reset t0
+        static scalar lap(std::chrono::steady_clock::time_point& t0);
+
+
+public:
+
+    // Constructors
+
+        //- Read the case; restart from the cloud in the start time folder
+        //  if there is one, else generate the particles (written at once)
+        explicit cpmSolver(Time& runTime);
+
+
+    // Member Functions
+
+        //- Set the time step (adjustTimeStep yes: maxCo on the fluid
+        //  velocity, at most maxDeltaT, growth limited to 20 % a step)
+        void setDeltaT();
+
+        //- Advance one time step (runTime already incremented); false on
+        //  numerical trouble
+        bool evolve();
+
+        //- The trouble found by the last evolve()
+        const string& troubleMessage() const { return trouble_; }
+
+        const cpmCloudFields& cloud() const { return cloud_; }
+        const spaceInfo& space() const { return space_; }
+        label nFluid() const { return nFluid_; }
+        const timings& lastTimings() const { return timings_; }
+
+        //- Largest fluid particle speed
+        scalar maxFluidSpeed() const;
+};
+
+
+} // End namespace cpm
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
