@@ -178,6 +178,56 @@ void Foam::cpm::tankShapes::boxTank::generate
 }
 
 
+Foam::label Foam::cpm::tankShapes::boxTank::reflect
+(
+    vectorField& x,
+    vectorField& U,
+    const label nFluid,
+    label& deepest,
+    scalar& depth
+) const
+{
+    const point& lo = box_.min();
+    const point& hi = box_.max();
+    label nMoved = 0;
+    deepest = -1;
+    depth = 0;
+
+    for (label i = 0; i < nFluid; ++i)
+    {
+        bool moved = false;
+        for (direction d = 0; d < 3; ++d)
+        {
+            if (space_.twoD() && d == space_.normal) continue;
+            scalar pen = 0;
+            if (x[i][d] < lo[d])
+            {
+                pen = lo[d] - x[i][d];
+                x[i][d] = lo[d] + pen;
+                U[i][d] = max(U[i][d], scalar(0));
+            }
+            else if (x[i][d] > hi[d])
+            {
+                pen = x[i][d] - hi[d];
+                x[i][d] = hi[d] - pen;
+                U[i][d] = min(U[i][d], scalar(0));
+            }
+            if (pen > 0)
+            {
+                moved = true;
+                if (pen > depth)
+                {
+                    depth = pen;
+                    deepest = i;
+                }
+            }
+        }
+        if (moved) ++nMoved;
+    }
+    return nMoved;
+}
+
+
 Foam::cpm::tankOutlineMesh Foam::cpm::tankShapes::boxTank::outline() const
 {
     if (space_.twoD() && box_.span()[space_.normal] <= 0)

@@ -99,6 +99,15 @@ public:
             DynamicList<point>& wallPoints
         ) const;
 
+        virtual label reflect
+        (
+            vectorField& x,
+            vectorField& U,
+            const label nFluid,
+            label& deepest,
+            scalar& depth
+        ) const;
+
         virtual tankOutlineMesh outline() const;
 
         virtual void writeInfo(Ostream& os) const;

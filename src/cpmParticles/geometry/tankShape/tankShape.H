@@ -122,6 +122,20 @@ public:
             DynamicList<point>& wallPoints
         ) const = 0;
 
+        //- Put fluid particles that crossed a wall face back inside by
+        //  reflection about the face, their velocity normal to the face
+        //  set to the wall's (zero in the tank frame). Returns the number
+        //  of particles moved; deepest is set to the particle that went
+        //  deepest (-1 if none) and depth to its depth [m].
+        virtual label reflect
+        (
+            vectorField& x,
+            vectorField& U,
+            const label nFluid,
+            label& deepest,
+            scalar& depth
+        ) const = 0;
+
         //- Outline of the tank for constant/polyMesh
         virtual tankOutlineMesh outline() const = 0;
 

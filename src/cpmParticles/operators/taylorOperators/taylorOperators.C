@@ -19,6 +19,13 @@ Foam::cpm::taylorOperators::shiftTypeNames
     { shiftType::none, "none" },
 });
 
+const Foam::Enum<Foam::cpm::taylorOperators::surfaceGradientType>
+Foam::cpm::taylorOperators::surfaceGradientTypeNames
+({
+    { surfaceGradientType::firstOrder, "firstOrder" },
+    { surfaceGradientType::full, "full" },
+});
+
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -162,7 +169,9 @@ Foam::cpm::taylorOperators::taylorOperators
     re_(re),
     minRcond_(1e-6),
     shift_(shiftType::minNeighbour),
-    count_{0, 0, 0, 0}
+    surfaceGradient_(surfaceGradientType::firstOrder),
+    count_{0, 0, 0, 0},
+    nSurfaceFirst_(0)
 {
     const dictionary* dPtr = dict.findDict("operators");
     if (dPtr)
@@ -172,6 +181,12 @@ Foam::cpm::taylorOperators::taylorOperators
             "gradientShift",
             *dPtr,
             shiftType::minNeighbour
+        );
+        surfaceGradient_ = surfaceGradientTypeNames.getOrDefault
+        (
+            "freeSurfaceGradient",
+            *dPtr,
+            surfaceGradientType::firstOrder
         );
         minRcond_ = dPtr->getOrDefault<scalar>("minRcond", minRcond_);
 
@@ -191,7 +206,8 @@ void Foam::cpm::taylorOperators::update
 (
     const vectorField& x,
     const UList<label>& kind,
-    const neighbourList& nbr
+    const neighbourList& nbr,
+    const boolList* isFree
 )
 {
     const label n = x.size();
@@ -205,14 +221,29 @@ void Foam::cpm::taylorOperators::update
     }
 
     const bool threeD = (space_.nDims == 3);
+    const bool surfaceFirst = (surfaceGradient_ == surfaceGradientType::firstOrder);
 
-    label c0 = 0, c1 = 0, c2 = 0, c3 = 0;
+    label c0 = 0, c1 = 0, c2 = 0, c3 = 0, cs = 0;
 
-    #pragma omp parallel for schedule(dynamic, 256) reduction(+:c0,c1,c2,c3)
+    #pragma omp parallel for schedule(dynamic, 256) reduction(+:c0,c1,c2,c3,cs)
     for (label i = 0; i < n; ++i)
     {
         level lev = NONE;
-        if (kind[i] == FLUID)
+        if (kind[i] == FLUID && surfaceFirst && isFree && (*isFree)[i])
+        {
+            // Dirichlet particles need no Laplacian; a linear fit of their
+            // one-sided stencil is the robust gradient (see header)
+            if (threeD ? fit<3>(i, x, nbr, FIRST) : fit<2>(i, x, nbr, FIRST))
+            {
+                lev = FIRST;
+                ++cs;
+            }
+            else
+            {
+                ++c0;
+            }
+        }
+        else if (kind[i] == FLUID)
         {
             if (threeD)
             {
@@ -251,6 +282,7 @@ void Foam::cpm::taylorOperators::update
     count_[FIRST] = c1;
     count_[REDUCED] = c2;
     count_[FULL] = c3;
+    nSurfaceFirst_ = cs;
 }
 
 
@@ -282,7 +314,9 @@ void Foam::cpm::taylorOperators::writeInfo(Ostream& os) const
     os  << "operators: Taylor least squares, "
         << (space_.nDims == 3 ? "9x9" : "5x5") << " normal matrix (Cholesky),"
         << " r_e = " << re_/space_.L0 << " L0, gradientShift "
-        << shiftTypeNames[shift_] << ", minRcond " << minRcond_ << nl;
+        << shiftTypeNames[shift_] << ", freeSurfaceGradient "
+        << surfaceGradientTypeNames[surfaceGradient_]
+        << ", minRcond " << minRcond_ << nl;
 }
 
 

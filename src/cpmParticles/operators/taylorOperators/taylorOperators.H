@@ -49,12 +49,21 @@ Description
     reciprocal condition estimate is at least minRcond. The counts of each
     level are reported every step.
 
+    Free-surface particles are Dirichlet (p = 0) and need only a gradient.
+    Their stencil is one-sided, and there the second-order fit lets a slow
+    clustering instability of the surface layer grow; with
+    freeSurfaceGradient firstOrder (default) they get the linear fit
+    instead. Measured on a tank at rest (3D, L0 = 0.01 m, d = 0.3 m,
+    dt = 2 ms): largest displacement after 1 s 0.013 L0 with firstOrder,
+    0.41 L0 with full (the fit of Eq. 11 everywhere).
+
 Usage
     In constant/cpmProperties:
     \verbatim
     operators
     {
         gradientShift   minNeighbour;   // minNeighbour | minNeighbourEverywhere | none
+        freeSurfaceGradient firstOrder; // firstOrder | full
         minRcond        1e-6;           // fallback threshold
     }
     \endverbatim
@@ -102,6 +111,10 @@ public:
 
     static const Enum<shiftType> shiftTypeNames;
 
+    enum class surfaceGradientType { firstOrder, full };
+
+    static const Enum<surfaceGradientType> surfaceGradientTypeNames;
+
 
 private:
 
@@ -116,6 +129,8 @@ private:
 
         shiftType shift_;
 
+        surfaceGradientType surfaceGradient_;
+
         //- Gradient weight of each pair
         DynamicList<vector> gradCoeff_;
 
@@ -127,6 +142,9 @@ private:
 
         //- Number of fluid particles at each level, last update
         label count_[4];
+
+        //- Free-surface particles given the linear fit on purpose
+        label nSurfaceFirst_;
 
         //- Particles whose gradient uses the shift (see setShiftMask)
         DynamicList<char> shiftMask_;
@@ -159,12 +177,14 @@ public:
 
     // Member Functions
 
-        //- Recompute the pair weights of every fluid particle
+        //- Recompute the pair weights of every fluid particle; isFree
+        //  (optional) selects the free-surface gradient
         void update
         (
             const vectorField& x,
             const UList<label>& kind,
-            const neighbourList& nbr
+            const neighbourList& nbr,
+            const boolList* isFree = nullptr
         );
 
         //- Allow the min-shift only at particles off the free surface whose
@@ -181,10 +201,17 @@ public:
             return level_[i] >= REDUCED;
         }
 
-        //- Number of fluid particles at a level in the last update
+        //- Number of fluid particles at a level in the last update,
+        //  free-surface particles fitted linearly on purpose excluded
         label count(const level lev) const
         {
             return count_[lev];
+        }
+
+        //- Free-surface particles given the linear fit on purpose
+        label nSurfaceFirstOrder() const
+        {
+            return nSurfaceFirst_;
         }
 
         const DynamicList<vector>& gradCoeff() const { return gradCoeff_; }

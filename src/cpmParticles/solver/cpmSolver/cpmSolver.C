@@ -113,7 +113,7 @@ bool Foam::cpm::cpmSolver::updateGeometry()
     freeSurface_->detect(x, kind, nbr_, isFree_);
     timings_.freeSurface = lap(t0);
 
-    ops_.update(x, kind, nbr_);
+    ops_.update(x, kind, nbr_, &isFree_);
     ops_.setShiftMask(isFree_, nbr_);
 
     // Isolated particles: no neighbour at all, or no usable stencil
@@ -158,6 +158,48 @@ bool Foam::cpm::cpmSolver::checkState()
     if (bad >= 0)
     {
         setTrouble("non-finite position, velocity or pressure", bad);
+        return false;
+    }
+
+    // A particle faster than one spacing per step is a blow-up under way
+    // (stop before the values overflow)
+    const scalar dt = runTime_.deltaTValue();
+    label fast = -1;
+    scalar uFast = 0;
+    for (label i = 0; i < nFluid_; ++i)
+    {
+        const scalar u = mag(U[i]);
+        if (u > uFast) { uFast = u; fast = i; }
+    }
+    if (uFast*dt > space_.L0)
+    {
+        setTrouble
+        (
+            "a fluid particle moves more than one spacing per time step"
+            " (Courant number " + Foam::name(uFast*dt/space_.L0) + ")",
+            fast
+        );
+        return false;
+    }
+
+    // A particle that slipped through a wall face by less than half a
+    // spacing (a splash reaching the wall between two pressure solves) is
+    // reflected back; one that went deeper into the wall layers means the
+    // wall condition failed, and that is trouble
+    label deepest = -1;
+    scalar depth = 0;
+    nReflected_ = tank_->reflect
+    (
+        cloud_.positions(), cloud_.U(), nFluid_, deepest, depth
+    );
+    if (depth > 0.5*space_.L0)
+    {
+        setTrouble
+        (
+            "a fluid particle went " + Foam::name(depth/space_.L0)
+          + " L0 into the wall",
+            deepest
+        );
         return false;
     }
 
@@ -276,6 +318,7 @@ Foam::cpm::cpmSolver::cpmSolver(Time& runTime)
         freeSurfaceModel::New(cpmDict_.subDict("freeSurface"), space_)
     ),
     ppe_(space_),
+    collision_(space_, cpmDict_),
     pSolver_
     (
         cpmLinearSolver::New
@@ -287,6 +330,8 @@ Foam::cpm::cpmSolver::cpmSolver(Time& runTime)
     cloud_(runTime, IOobject::READ_IF_PRESENT),
     nFluid_(0),
     nIsolated_(0),
+    nReflected_(0),
+    nCollided_(0),
     stepIndex_(0),
     adjustTimeStep_
     (
@@ -421,6 +466,8 @@ Foam::cpm::cpmSolver::cpmSolver(Time& runTime)
     freeSurface_->writeInfo(Info);
     Info<< nl << "    ";
     ops_.writeInfo(Info);
+    Info<< "    ";
+    collision_.writeInfo(Info);
     Info<< "    pressure: " << pSolver_->type() << " ("
         << solutionDict_.subDict("solvers").subDict("p").getOrDefault<word>
            ("preconditioner", "ILU0")
@@ -556,6 +603,8 @@ bool Foam::cpm::cpmSolver::evolve()
         U[i] += dU;
         x[i] += dt*dU;
     }
+    // 7. Collision of pairs that came too close
+    nCollided_ = collision_.apply(x, U, kind, nbr_, nFluid_, dt);
     timings_.update = tUpdate + lap(t0);
 
     label nFree = 0;
@@ -570,15 +619,22 @@ bool Foam::cpm::cpmSolver::evolve()
         << ops_.count(taylorOperators::REDUCED) << " reduced "
         << ops_.count(taylorOperators::FIRST) << " first-order "
         << ops_.count(taylorOperators::NONE) << " none"
+        << " (+" << ops_.nSurfaceFirstOrder() << " surface linear)"
         << ", PPE rows " << ppe_.nFluidRows() << " fluid "
-        << ppe_.nWallRows() << " wall" << nl
+        << ppe_.nWallRows() << " wall, collisions " << nCollided_ << nl
         << "Timing [s]: neighbours " << timings_.neighbours
         << " operators " << timings_.operators
         << " freeSurface " << timings_.freeSurface
         << " pressure " << timings_.pressure
         << " update " << timings_.update << nl;
 
-    return checkState();
+    const bool ok = checkState();
+    if (nReflected_)
+    {
+        Info<< "cpm: " << nReflected_
+            << " fluid particles reflected back through a wall face" << nl;
+    }
+    return ok;
 }
 
 

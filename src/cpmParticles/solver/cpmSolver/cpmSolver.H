@@ -19,6 +19,7 @@ Description
       4. Taylor operators at x* (Eqs. 7-11)
       5. pressure Poisson equation (Eq. 3) with wall particles implicit
       6. corrector: v = v* - dt/rho0 grad p, x = x* - dt^2/rho0 grad p
+      7. collision of pairs closer than L0/2 (particleCollision; optional)
 
     Numerical trouble (non-finite values, a fluid particle outside the
     tank, a runaway particle, a pressure solve that does not converge) is
@@ -54,6 +55,7 @@ SourceFiles
 #include "taylorOperators.H"
 #include "freeSurfaceModel.H"
 #include "pressureEquation.H"
+#include "particleCollision.H"
 #include "cpmLinearSolver.H"
 #include "tankShape.H"
 #include "fluidRegion.H"
@@ -127,6 +129,8 @@ private:
 
         pressureEquation ppe_;
 
+        particleCollision collision_;
+
         autoPtr<cpmLinearSolver> pSolver_;
 
         //- The particles (registered for output)
@@ -140,6 +144,12 @@ private:
 
         label nFluid_;
         label nIsolated_;
+
+        //- Fluid particles put back through a wall face in the last step
+        label nReflected_;
+
+        //- Fluid particles whose velocity the collision model changed
+        label nCollided_;
         label stepIndex_;
 
         bool adjustTimeStep_;
