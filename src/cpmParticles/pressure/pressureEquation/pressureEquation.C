@@ -18,9 +18,8 @@ void Foam::cpm::pressureEquation::assemble
     const neighbourList& nbr,
     const taylorOperators& ops,
     const densityWeight& weight,
-    const scalarField& rhoStar,
+    const scalarField& source,
     const scalar rho0,
-    const scalar dt,
     const vector& g,
     const vectorField& wallAcc
 )
@@ -86,7 +85,6 @@ void Foam::cpm::pressureEquation::assemble
     const DynamicList<label>& start = A_.rowStarts();
     const DynamicList<scalar>& lap = ops.lapCoeff();
 
-    const scalar invDt2 = 1.0/(dt*dt);
     const scalar invL02 = 1.0/(space_.L0*space_.L0);
 
     #pragma omp parallel for schedule(static)
@@ -114,7 +112,7 @@ void Foam::cpm::pressureEquation::assemble
                 }
             }
             vals[diagE] = diag;
-            b_[r] = rhoStar[i]*invDt2*(rho0 - rhoStar[i])/rho0;
+            b_[r] = source[i];
         }
         else
         {
@@ -150,6 +148,26 @@ void Foam::cpm::pressureEquation::assemble
     }
 
     A_.finalise();
+}
+
+
+void Foam::cpm::pressureEquation::densitySource
+(
+    const scalarField& rhoStar,
+    const scalar rho0,
+    const scalar dt,
+    scalarField& source
+)
+{
+    const label n = rhoStar.size();
+    source.resize(n);
+    const scalar invDt2 = 1.0/(dt*dt);
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        source[i] = rhoStar[i]*invDt2*(rho0 - rhoStar[i])/rho0;
+    }
 }
 
 

@@ -96,7 +96,8 @@ public:
 
     // Member Functions
 
-        //- Assemble the system for the current positions
+        //- Assemble lap p = source (per particle, fluid rows) for the
+        //  current positions
         void assemble
         (
             const vectorField& x,
@@ -105,11 +106,19 @@ public:
             const neighbourList& nbr,
             const taylorOperators& ops,
             const densityWeight& weight,
+            const scalarField& source,
+            const scalar rho0,
+            const vector& g,
+            const vectorField& wallAcc
+        );
+
+        //- The source of Eq. (3): rho*/dt^2 (rho0 - rho*)/rho0
+        static void densitySource
+        (
             const scalarField& rhoStar,
             const scalar rho0,
             const scalar dt,
-            const vector& g,
-            const vectorField& wallAcc
+            scalarField& source
         );
 
         //- Solve with the previous pressure as the initial guess; p of

@@ -573,10 +573,10 @@ bool Foam::cpm::cpmSolver::evolve()
     t0 = std::chrono::steady_clock::now();
 
     // 5. Pressure Poisson equation
+    pressureEquation::densitySource(cloud_.rho(), rho0_, dt, source_);
     ppe_.assemble
     (
-        x, kind, isFree_, nbr_, ops_, weight_, cloud_.rho(),
-        rho0_, dt, g, wallAcc_
+        x, kind, isFree_, nbr_, ops_, weight_, source_, rho0_, g, wallAcc_
     );
     solverPerformance perf = ppe_.solve(pSolver_(), p);
     perf.print(Info.masterStream(0));

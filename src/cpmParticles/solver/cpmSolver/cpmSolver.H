@@ -141,6 +141,7 @@ private:
             boolList isFree_;
             vectorField Ustar_;
             vectorField wallAcc_;
+            scalarField source_;
 
         label nFluid_;
         label nIsolated_;

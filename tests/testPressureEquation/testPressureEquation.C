@@ -1,0 +1,212 @@
+/*---------------------------------------------------------------------------*\
+  cpmSloshFoam: Consistent Particle Method for violent sloshing
+-------------------------------------------------------------------------------
+License
+    This file is part of cpmSloshFoam.
+
+Application
+    testPressureEquation
+
+Description
+    Manufactured solution of the pressure Poisson equation: in a jittered
+    particle box whose outer layer is Dirichlet (the particles sit on the
+    zero set of p_exact = sin(pi x) sin(pi y) sin(pi z), like free-surface
+    particles with p = 0), the assembled Taylor-Laplacian system with the
+    source lap p_exact is solved by GMRES + ILU0; the error must fall as L0
+    falls (3D and 2D). Also: the hydrostatic field is reproduced exactly
+    by the wall rows (generalised wall pressure) in a box of fluid
+    over a wall.
+
+\*---------------------------------------------------------------------------*/
+
+#include "pressureEquation.H"
+#include "cellLinkedList.H"
+#include "mathematicalConstants.H"
+#include "Random.H"
+#include "IOstreams.H"
+
+using namespace Foam;
+using namespace Foam::cpm;
+
+static label nFailed = 0;
+
+static void check(const bool ok, const std::string& what, const std::string& fig)
+{
+    Info<< (ok ? "PASS: " : "FAIL: ") << what.c_str() << " (" << fig.c_str() << ")" << nl;
+    if (!ok) ++nFailed;
+}
+
+static std::string fmt(const char* f, double a, double b = 0, double c = 0, double d = 0)
+{
+    char buf[256];
+    snprintf(buf, sizeof buf, f, a, b, c, d);
+    return buf;
+}
+
+static autoPtr<cpmLinearSolver> gmres()
+{
+    dictionary d;
+    d.add("solver", word("GMRES"));
+    d.add("preconditioner", word("ILU0"));
+    d.add("tolerance", 1e-12);
+    d.add("maxIter", 2000);
+    return cpmLinearSolver::New("p", d);
+}
+
+//- Max error of the manufactured solution on an (n+1)^D box of side 1
+static scalar manufactured(const spaceInfo& sp0, const label n, label& nRows)
+{
+    const scalar pi = constant::mathematical::pi;
+    spaceInfo s(sp0);
+    s.L0 = 1.0/n;
+    const scalar re = 2.1*s.L0;
+    Random rnd(5);
+
+    DynamicList<vector> xs;
+    DynamicList<bool> dir;
+    const label nz = s.twoD() ? 0 : n;
+    for (label k = 0; k <= nz; ++k)
+    for (label j = 0; j <= n; ++j)
+    for (label i = 0; i <= n; ++i)
+    {
+        const bool boundary = i == 0 || i == n || j == 0 || j == n
+            || (!s.twoD() && (k == 0 || k == n));
+        vector p(Zero);
+        p[s.twoD() ? s.c0 : 0] = i*s.L0;
+        p[s.twoD() ? s.c1 : 1] = j*s.L0;
+        if (!s.twoD()) p[2] = k*s.L0;
+        if (!boundary)
+        {
+            vector d(rnd.sample01<scalar>(), rnd.sample01<scalar>(), rnd.sample01<scalar>());
+            p += 0.2*s.L0*s.project(2*d - vector::one)/std::sqrt(3.0);
+        }
+        xs.append(p);
+        dir.append(boundary);
+    }
+    vectorField x(xs);
+    const label N = x.size();
+    labelList kind(N, label(FLUID));
+    boolList isFree(N);
+    forAll(dir, i) isFree[i] = dir[i];
+
+    auto pEx = [&](const vector& p)
+    {
+        scalar v = std::sin(pi*p[s.twoD() ? s.c0 : 0])*std::sin(pi*p[s.twoD() ? s.c1 : 1]);
+        if (!s.twoD()) v *= std::sin(pi*p[2]);
+        return v;
+    };
+    const scalar lapFactor = -(s.twoD() ? 2 : 3)*pi*pi;
+
+    cellLinkedList cll(s);
+    neighbourList nbr;
+    cll.build(x, re, nbr);
+    dictionary d;
+    taylorOperators ops(s, re, d);
+    ops.update(x, kind, nbr);
+    densityWeight w(re, s.nDims, d);
+
+    scalarField source(N);
+    forAll(x, i) source[i] = lapFactor*pEx(x[i]);
+
+    pressureEquation ppe(s);
+    ppe.assemble(x, kind, isFree, nbr, ops, w, source, 1000, Zero, vectorField(N, Zero));
+    nRows = ppe.nRows();
+
+    scalarField p(N, Zero);
+    autoPtr<cpmLinearSolver> solver(gmres());
+    ppe.solve(solver(), p);
+
+    scalar err = 0;
+    forAll(x, i) err = max(err, mag(p[i] - pEx(x[i])));
+    return err;
+}
+
+static void manufacturedTest(const spaceInfo& s, const word& tag, const labelList& ns)
+{
+    scalarList e(ns.size());
+    label rows = 0;
+    forAll(ns, k) e[k] = manufactured(s, ns[k], rows);
+    const label k = ns.size() - 1;
+    const scalar order = std::log(e[k-1]/e[k])/std::log(scalar(ns[k])/ns[k-1]);
+    check
+    (
+        e[k] < e[0] && order > 0.8 && e[k] < 0.02,
+        tag + ": PPE manufactured solution converges as L0 falls",
+        fmt("max err %.2e (L0 = 1/%g) -> %.2e (L0 = 1/%g)", e[0], ns[0], e[k], ns[k])
+        + fmt(", order %.2f, %g rows", order, rows)
+    );
+}
+
+//- Fluid block over 2 wall layers at rest: the wall rows must reproduce
+//  the hydrostatic pressure, and the fluid rows with a zero source too
+static void hydrostaticWallTest()
+{
+    spaceInfo s; s.nDims = 3; s.L0 = 0.01;
+    const scalar re = 2.1*s.L0, rho0 = 1000, gz = 9.81;
+    const label n = 10, h = 12;
+    DynamicList<vector> xs; DynamicList<label> ks; DynamicList<bool> fr;
+    // fluid first
+    for (label k = 0; k < h; ++k)
+    for (label j = 0; j < n; ++j)
+    for (label i = 0; i < n; ++i)
+    {
+        xs.append(vector((i + 0.5)*s.L0, (j + 0.5)*s.L0, (k + 0.5)*s.L0));
+        ks.append(FLUID);
+        // lateral faces and top are free (Dirichlet p exact via source=0?)
+        fr.append(k == h - 1);
+    }
+    // Two wall layers under and around the block (a tank), up to 2 layers
+    // above the liquid
+    for (label k = -2; k < h + 2; ++k)
+    for (label j = -2; j < n + 2; ++j)
+    for (label i = -2; i < n + 2; ++i)
+    {
+        const bool inside = i >= 0 && i < n && j >= 0 && j < n && k >= 0;
+        if (inside) continue;
+        xs.append(vector((i + 0.5)*s.L0, (j + 0.5)*s.L0, (k + 0.5)*s.L0));
+        ks.append(WALL);
+        fr.append(false);
+    }
+    vectorField x(xs); labelList kind(ks); boolList isFree(fr.size());
+    forAll(fr, i) isFree[i] = fr[i];
+    const label N = x.size();
+    const scalar zTop = (h - 0.5)*s.L0;
+
+    cellLinkedList cll(s); neighbourList nbr; cll.build(x, re, nbr);
+    dictionary d;
+    taylorOperators ops(s, re, d); ops.update(x, kind, nbr);
+    densityWeight w(re, 3, d);
+
+    // The hydrostatic field has zero Laplacian: zero source
+    scalarField source(N, Zero);
+    pressureEquation ppe(s);
+    ppe.assemble(x, kind, isFree, nbr, ops, w, source, rho0, vector(0, 0, -gz), vectorField(N, Zero));
+    scalarField p(N, Zero);
+    autoPtr<cpmLinearSolver> solver(gmres());
+    solverPerformance perf = ppe.solve(solver(), p);
+
+    scalar err = 0; scalar pMax = rho0*gz*zTop;
+    forAll(x, i)
+    {
+        if (kind[i] != FLUID) continue;
+        err = max(err, mag(p[i] - rho0*gz*(zTop - x[i].z())));
+    }
+    check
+    (
+        perf.converged() && err/pMax < 1e-6,
+        "3D: a tank at rest (wall rows implicit) gives the hydrostatic"
+        " pressure at every fluid particle",
+        fmt("max err %.2e Pa of %.1f Pa (rel %.1e)", err, pMax, err/pMax)
+    );
+}
+
+int main(int argc, char* argv[])
+{
+    spaceInfo s3; s3.nDims = 3;
+    spaceInfo s2; s2.nDims = 2; s2.normal = 1; s2.c0 = 0; s2.c1 = 2;
+    manufacturedTest(s3, "3D", labelList({8, 12, 16}));
+    manufacturedTest(s2, "2D", labelList({16, 32, 64}));
+    hydrostaticWallTest();
+    Info<< "testPressureEquation: " << nFailed << " failed" << endl;
+    return nFailed ? 1 : 0;
+}
