@@ -66,7 +66,9 @@ int main(int argc, char *argv[])
                 << runTime.timePath() << nl << endl;
             Serr<< "--> cpmSloshFoam: " << cpm.troubleMessage().c_str()
                 << endl;
-            return 1;
+
+            // argList's destructor would end the run with status 0
+            UPstream::exit(1);
         }
 
         runTime.write();

@@ -155,6 +155,16 @@ static void quadraticTest(const spaceInfo& sp, const word& tag)
         lErr = max(lErr, mag(l - q.lap(s)));
     }
     const scalar relG = gErr/gScale, relL = lErr/mag(q.lap(s));
+    scalar sumL = 0;
+    forAll(f, i)
+    {
+        if (!ps.interior[i]) continue;
+        scalar s1 = 0;
+        for (label k = nbr.begin(i); k < nbr.end(i); ++k) s1 += ops.lapCoeff()[k];
+        sumL += s1;
+    }
+    Info<< "INFO: " << tag << " mean sum_j d_ij x L0^2/(2 nDims) = "
+        << sumL/max(nInt, 1)*L0*L0/(2*s.nDims) << nl;
     check(nInt > 0 && nFull == nInt, tag + ": full second-order stencil at all interior particles",
         fmt("%g interior, %g full", nInt, nFull));
     check(relG < 1e-9, tag + ": gradient of a quadratic exact (jitter 0.2 L0)", fmt("max rel err %.2e", relG));

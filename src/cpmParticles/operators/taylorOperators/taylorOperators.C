@@ -152,6 +152,24 @@ bool Foam::cpm::taylorOperators::fit
         lapCoeff_[k] = l*invRe2;
     }
 
+    // The pressure matrix needs a clearly negative diagonal -sum_j d_ij:
+    // a stencil whose Laplacian weights nearly cancel gives a row that is
+    // close to singular, and a pressure solve that "converges" to 1e16 Pa
+    // (measured after a wall impact in the 2D dam break). Such a stencil
+    // is rejected here and the next level is tried.
+    if (lap)
+    {
+        scalar sumL = 0;
+        for (label k = b; k < e; ++k)
+        {
+            sumL += lapCoeff_[k];
+        }
+        if (!(sumL >= minLapDiag_))
+        {
+            return false;
+        }
+    }
+
     return true;
 }
 
@@ -168,6 +186,8 @@ Foam::cpm::taylorOperators::taylorOperators
     space_(space),
     re_(re),
     minRcond_(1e-6),
+    minLapDiag_(0),
+    minLapDiagFactor_(0.1),
     shift_(shiftType::minNeighbour),
     surfaceGradient_(surfaceGradientType::firstOrder),
     count_{0, 0, 0, 0},
@@ -190,6 +210,15 @@ Foam::cpm::taylorOperators::taylorOperators
         );
         minRcond_ = dPtr->getOrDefault<scalar>("minRcond", minRcond_);
 
+        minLapDiagFactor_ =
+            dPtr->getOrDefault<scalar>("minLaplacianDiagonal", 0.1);
+        if (minLapDiagFactor_ < 0)
+        {
+            FatalIOErrorInFunction(*dPtr)
+                << "Entry 'minLaplacianDiagonal' is " << minLapDiagFactor_
+                << ": expected >= 0" << exit(FatalIOError);
+        }
+
         if (minRcond_ <= 0 || minRcond_ >= 1)
         {
             FatalIOErrorInFunction(*dPtr)
@@ -197,6 +226,9 @@ Foam::cpm::taylorOperators::taylorOperators
                 << ": expected 0 < minRcond < 1" << exit(FatalIOError);
         }
     }
+
+    // In units of the 2 nDims/L0^2 of the compact lattice Laplacian
+    minLapDiag_ = minLapDiagFactor_*2*space_.nDims/sqr(space_.L0);
 }
 
 
@@ -316,7 +348,8 @@ void Foam::cpm::taylorOperators::writeInfo(Ostream& os) const
         << " r_e = " << re_/space_.L0 << " L0, gradientShift "
         << shiftTypeNames[shift_] << ", freeSurfaceGradient "
         << surfaceGradientTypeNames[surfaceGradient_]
-        << ", minRcond " << minRcond_ << nl;
+        << ", minRcond " << minRcond_
+        << ", minLaplacianDiagonal " << minLapDiagFactor_ << nl;
 }
 
 

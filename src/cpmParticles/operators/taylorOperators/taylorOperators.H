@@ -45,8 +45,12 @@ Description
                   free-surface particle (p = 0)
       - none:     fewer than nDims independent directions: zero gradient,
                   the particle moves ballistically
-    A level is accepted when the Cholesky factorisation succeeds and its
-    reciprocal condition estimate is at least minRcond. The counts of each
+    A level is accepted when the Cholesky factorisation succeeds, its
+    reciprocal condition estimate is at least minRcond and, for the levels
+    with a Laplacian, the diagonal of the pressure row it makes,
+    sum_j d_ij, is at least minLaplacianDiagonal x 2 nDims/L0^2 (a stencil
+    whose Laplacian weights nearly cancel makes the pressure matrix close
+    to singular). The counts of each
     level are reported every step.
 
     Free-surface particles are Dirichlet (p = 0) and need only a gradient.
@@ -65,6 +69,7 @@ Usage
         gradientShift   minNeighbour;   // minNeighbour | minNeighbourEverywhere | none
         freeSurfaceGradient firstOrder; // firstOrder | full
         minRcond        1e-6;           // fallback threshold
+        minLaplacianDiagonal 0.1;       // fallback threshold, units 2 nDims/L0^2 (lattice: 0.40-0.45)
     }
     \endverbatim
 
@@ -126,6 +131,11 @@ private:
         scalar re_;
 
         scalar minRcond_;
+
+        //- Smallest accepted -diagonal sum_j d_ij of a Laplacian stencil,
+        //  and that value in units of 2 nDims/L0^2
+        scalar minLapDiag_;
+        scalar minLapDiagFactor_;
 
         shiftType shift_;
 

@@ -171,6 +171,16 @@ bool Foam::cpm::cpmSolver::checkState()
         const scalar u = mag(U[i]);
         if (u > uFast) { uFast = u; fast = i; }
     }
+    if (uFast > speedLimit_)
+    {
+        setTrouble
+        (
+            "a fluid particle moves at " + Foam::name(uFast)
+          + " m/s, above the speedLimit " + Foam::name(speedLimit_) + " m/s",
+            fast
+        );
+        return false;
+    }
     if (uFast*dt > space_.L0)
     {
         setTrouble
@@ -332,6 +342,7 @@ Foam::cpm::cpmSolver::cpmSolver(Time& runTime)
     nIsolated_(0),
     nReflected_(0),
     nCollided_(0),
+    speedLimit_(GREAT),
     stepIndex_(0),
     adjustTimeStep_
     (
@@ -409,6 +420,23 @@ Foam::cpm::cpmSolver::cpmSolver(Time& runTime)
     fluid_.reset(new fluidRegion(tankDict_.subDict("fluid"), tank_->bounds()));
 
     mass_ = rho0_/weight_.latticeSum(space_.L0, space_.nDims);
+
+    // Free fall over ten tank sizes: no sloshing flow comes near it, a
+    // blow-up passes it long before the values overflow
+    {
+        const scalar Lmax = cmptMax(tank_->bounds().span());
+        speedLimit_ = cpmDict_.getOrDefault<scalar>
+        (
+            "speedLimit",
+            std::sqrt(2*mag(g_.value())*10*Lmax)
+        );
+        if (!(speedLimit_ > 0))
+        {
+            FatalIOErrorInFunction(cpmDict_)
+                << "Entry 'speedLimit' is " << speedLimit_
+                << ": expected > 0 [m/s]" << exit(FatalIOError);
+        }
+    }
 
     if (cloud_.wasRead())
     {

@@ -151,6 +151,9 @@ private:
 
         //- Fluid particles whose velocity the collision model changed
         label nCollided_;
+
+        //- Fluid speed taken as a blow-up [m/s] (entry speedLimit)
+        scalar speedLimit_;
         label stepIndex_;
 
         bool adjustTimeStep_;

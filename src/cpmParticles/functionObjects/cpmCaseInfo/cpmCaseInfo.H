@@ -1,0 +1,194 @@
+/*---------------------------------------------------------------------------*\
+  cpmSloshFoam: Consistent Particle Method for violent sloshing
+-------------------------------------------------------------------------------
+License
+    This file is part of cpmSloshFoam.
+
+Class
+    Foam::cpm::cpmCaseInfo
+
+Description
+    What the CPM function objects (cpmProbes, cpmWaveGauges,
+    cpmLiquidState) need to know about the case, read without a mesh from
+    the Time they are given:
+
+      - the space (dimensions, planeNormal), L0 = spacing and
+        r_e = influenceRadius L0 from constant/cpmProperties;
+      - rho0 from constant/transportProperties (entry rho, plain or
+        dimensioned) and g from constant/g (its out-of-plane component
+        zeroed in 2D, as the solver does);
+      - the tank shape of constant/tankProperties (optional: only when the
+        file exists), for the inside test and the tank's bounds;
+      - the particles: the cpmCloudFields registered to Time as
+        "<cloud>Fields";
+      - the tank pose: the transformation of the regIOobject "tankMotion"
+        (tank-frame points to global ones) at the current time when it is
+        registered, else the identity.
+
+    The dictionaries are read as private, unregistered copies, so that the
+    function objects neither clash with the solver's registered ones nor
+    depend on their lifetime.
+
+    Particle mass and volume: a particle stands for one cell of the initial
+    lattice, volume V0 = L0^3 (3D) or L0^2 (2D, per unit depth), mass
+    m = rho0 V0. (The solver's Eq. 6 mass rho0/sum_j w is a normalisation
+    of the density kernel, not a physical mass.)
+
+    Liquid fraction: the function objects use their own smooth kernel, the
+    Wendland C2 function w(q) = (1 - q)^4 (1 + 4q), q = r/r_e < 1, which,
+    unlike the density weight of Eq. 5, has no spike at r = 0 and so can be
+    sampled at any point. n0 is the number density sum_j w of a full
+    lattice averaged over the lattice offsets, i.e. the integral of w
+    over space divided by V0: 2 pi r_e^3/21/L0^3 (3D), pi r_e^2/7/L0^2
+    (2D). At a point x, with n_f and n_w the sums of w over the fluid and
+    wall particles,
+
+        alpha(x) = n_f/max(n0 - n_w, 0.05 n0)
+
+    is the fraction of the space not taken by wall particles that the
+    fluid fills: 1 in the liquid, also next to a wall or in a corner
+    (where the wall particles take a part of the kernel), 0 in the air,
+    and 1/2 on a flat free surface half a spacing above the last particle
+    layer. Lone particles and pairs stay below 1/2 (peaks 0.36 and 0.48, 3D).
+
+SourceFiles
+    cpmCaseInfo.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef cpm_cpmCaseInfo_H
+#define cpm_cpmCaseInfo_H
+
+#include "cpmTypes.H"
+#include "cpmCloudFields.H"
+#include "tankShape.H"
+#include "IOdictionary.H"
+#include "septernion.H"
+#include "autoPtr.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace cpm
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class cpmCaseInfo Declaration
+\*---------------------------------------------------------------------------*/
+
+class cpmCaseInfo
+{
+    // Private Data
+
+        const Time& runTime_;
+
+        //- Name of the cloud whose fields are sampled
+        word cloudName_;
+
+        spaceInfo space_;
+
+        //- Influence radius [m]
+        scalar re_;
+
+        //- Reference density [kg/m^3]
+        scalar rho0_;
+
+        //- Gravity [m/s^2]
+        vector g_;
+
+        //- Own copy of constant/tankProperties (the tank shape refers to it)
+        autoPtr<IOdictionary> tankDict_;
+
+        autoPtr<tankShape> tank_;
+
+        //- Full-lattice number density of the Wendland kernel
+        scalar n0_;
+
+
+    // Private Member Functions
+
+        //- Read constant/<name> as an unregistered dictionary
+        autoPtr<IOdictionary> readConstantDict
+        (
+            const word& name,
+            const bool mandatory
+        ) const;
+
+
+public:
+
+    // Constructors
+
+        //- Construct from the Time and the function object's dictionary
+        //  (optional entry cloud, default cpmCloud)
+        cpmCaseInfo(const Time& runTime, const dictionary& foDict);
+
+
+    // Member Functions
+
+        const Time& time() const { return runTime_; }
+
+        const word& cloudName() const { return cloudName_; }
+
+        const spaceInfo& space() const { return space_; }
+
+        scalar L0() const { return space_.L0; }
+
+        scalar re() const { return re_; }
+
+        scalar rho0() const { return rho0_; }
+
+        const vector& g() const { return g_; }
+
+        //- Lattice volume of one particle: L0^3, or L0^2 in 2D
+        scalar particleVolume() const;
+
+        //- rho0 particleVolume()
+        scalar particleMass() const { return rho0_*particleVolume(); }
+
+        //- The tank shape, or nullptr without constant/tankProperties
+        const tankShape* tank() const { return tank_.get(); }
+
+        //- Whether the tank pose comes from a registered tankMotion (else
+        //  identity)
+        bool hasTankMotion() const;
+
+        //- Tank frame to global at the current time
+        septernion tankPose() const;
+
+        //- The registered cloud, or nullptr if there is none (yet)
+        const cpmCloudFields* cloud() const;
+
+        //- Wendland C2 kernel of the squared distance (0 beyond r_e)
+        inline scalar kernel(const scalar r2) const
+        {
+            const scalar re2 = re_*re_;
+            if (r2 >= re2)
+            {
+                return 0;
+            }
+            const scalar q = std::sqrt(r2/re2);
+            const scalar a = (1 - q)*(1 - q);
+            return a*a*(1 + 4*q);
+        }
+
+        //- Full-lattice number density of kernel()
+        scalar n0() const { return n0_; }
+
+        //- Liquid fraction from the fluid and wall kernel sums
+        inline scalar alpha(const scalar nf, const scalar nw) const
+        {
+            return nf/max(n0_ - nw, 0.05*n0_);
+        }
+};
+
+
+} // End namespace cpm
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,384 @@
+/*---------------------------------------------------------------------------*\
+  cpmSloshFoam: Consistent Particle Method for violent sloshing
+-------------------------------------------------------------------------------
+License
+    This file is part of cpmSloshFoam.
+
+\*---------------------------------------------------------------------------*/
+
+#include "cpmWaveGauges.H"
+#include "vector2D.H"
+#include "OStringStream.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace functionObjects
+{
+    defineTypeNameAndDebug(cpmWaveGauges, 0);
+    addToRunTimeSelectionTable(functionObject, cpmWaveGauges, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::functionObjects::cpmWaveGauges::readLines(const dictionary& dict)
+{
+    // Tell the two forms apart by their first tokens: ( ( number ... is a
+    // list of (x y), ( ( ( ... a list of line ends
+    const ITstream& is = dict.lookup("gauges");
+    label t = 0;
+    if (t < is.size() && is[t].isLabel())
+    {
+        ++t;        // optional size prefix
+    }
+    auto isBegin = [&is](const label i)
+    {
+        return
+            i < is.size() && is[i].isPunctuation()
+         && is[i].pToken() == token::BEGIN_LIST;
+    };
+    if (!isBegin(t))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'gauges': expected a list of (x y) or of"
+            << " ((x y z0) (x y z1))" << exit(FatalIOError);
+    }
+
+    if (isBegin(t + 1) && isBegin(t + 2))
+    {
+        lines_ = dict.get<List<Pair<point>>>("gauges");
+    }
+    else
+    {
+        const List<vector2D> xy(dict.get<List<vector2D>>("gauges"));
+
+        const cpm::tankShape* tank = info_.tank();
+        const vector& g = info_.g();
+        if (!tank)
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'gauges' as (x y) needs the tank's height from"
+                << " constant/tankProperties, which is missing: give the"
+                << " line ends ((x y z0) (x y z1)) instead"
+                << exit(FatalIOError);
+        }
+        if (mag(g.x()) + mag(g.y()) > 1e-6*mag(g) || !(g.z() < 0))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'gauges' as (x y) takes the lines along z, but g"
+                << " = " << g << " is not along -z: give the line ends"
+                << " ((x y z0) (x y z1)) instead" << exit(FatalIOError);
+        }
+        const boundBox bb(tank->bounds());
+        lines_.setSize(xy.size());
+        forAll(xy, i)
+        {
+            lines_[i] = Pair<point>
+            (
+                point(xy[i].x(), xy[i].y(), bb.min().z()),
+                point(xy[i].x(), xy[i].y(), bb.max().z())
+            );
+        }
+    }
+
+    if (lines_.empty())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'gauges' is empty: expected at least one gauge"
+            << exit(FatalIOError);
+    }
+    forAll(lines_, i)
+    {
+        if (!(mag(lines_[i].second() - lines_[i].first()) > info_.L0()))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'gauges': gauge " << i << " from "
+                << lines_[i].first() << " to " << lines_[i].second()
+                << " is shorter than the spacing " << info_.L0()
+                << exit(FatalIOError);
+        }
+    }
+}
+
+
+Foam::scalar Foam::functionObjects::cpmWaveGauges::elevation
+(
+    const cpm::cpmCloudFields& cloud,
+    const point& a,
+    const point& b
+)
+{
+    const cpm::spaceInfo& space = info_.space();
+    const vectorField& x = cloud.positions();
+    const labelField& kind = cloud.kind();
+    const label n = x.size();
+    const scalar re = info_.re();
+    const scalar re2 = re*re;
+
+    const vector ab(space.project(b - a));
+    const scalar len = mag(ab);
+    const vector e(ab/len);
+
+    // 1. Particles within r_e of the line
+    s_.clear();
+    r2_.clear();
+    fluid_.clear();
+    for (label j = 0; j < n; ++j)
+    {
+        const vector d(space.project(x[j] - a));
+        const scalar s = d & e;
+        if (s < -re || s > len + re) continue;
+        const scalar r2 = max(magSqr(d) - s*s, scalar(0));
+        if (r2 >= re2) continue;
+        s_.append(s);
+        r2_.append(r2);
+        fluid_.append(kind[j] == cpm::FLUID);
+    }
+    const label m = s_.size();
+
+    // 2. alpha from the end of the line down; first crossing of 1/2
+    const label nSamples = label(std::ceil(4*len/info_.L0()));
+    const scalar ds = len/nSamples;
+    scalar sPrev = len, aPrev = 0;
+    for (label k = 0; k <= nSamples; ++k)
+    {
+        const scalar sk = len - k*ds;
+        scalar nf = 0, nw = 0;
+        for (label j = 0; j < m; ++j)
+        {
+            const scalar w = info_.kernel(r2_[j] + sqr(s_[j] - sk));
+            if (fluid_[j]) nf += w; else nw += w;
+        }
+        const scalar ak = info_.alpha(nf, nw);
+        if (ak >= 0.5)
+        {
+            if (k == 0)
+            {
+                return len;
+            }
+            return sk + (ak - 0.5)/(ak - aPrev)*(sPrev - sk);
+        }
+        sPrev = sk;
+        aPrev = ak;
+    }
+
+    return 0;
+}
+
+
+void Foam::functionObjects::cpmWaveGauges::measure
+(
+    const cpm::cpmCloudFields& cloud,
+    scalarField& h
+)
+{
+    const septernion T(info_.tankPose());
+    forAll(lines_, i)
+    {
+        const point a
+        (
+            fixedToTank_ ? T.transformPoint(lines_[i].first())
+                         : lines_[i].first()
+        );
+        const point b
+        (
+            fixedToTank_ ? T.transformPoint(lines_[i].second())
+                         : lines_[i].second()
+        );
+        h[i] = elevation(cloud, a, b);
+    }
+}
+
+
+void Foam::functionObjects::cpmWaveGauges::writeFileHeader()
+{
+    if (!writeToFile())
+    {
+        return;
+    }
+    OFstream& os = file();
+
+    forAll(lines_, i)
+    {
+        OStringStream ends;
+        ends<< lines_[i].first() << ' ' << lines_[i].second();
+        if (names_.size())
+        {
+            ends<< "  " << names_[i];
+        }
+        writeHeaderValue(os, "Location " + Foam::name(i), ends.str());
+    }
+    writeHeaderValue
+    (
+        os,
+        "Frame",
+        string(fixedToTank_ ? "tank (lines move with the tank)" : "global")
+    );
+    if (relative_)
+    {
+        writeHeaderValue
+        (
+            os,
+            "h",
+            "Free-surface elevation above the still level [m]"
+        );
+    }
+    else
+    {
+        writeHeaderValue
+        (
+            os,
+            "h",
+            "Free-surface elevation above the location start [m]"
+        );
+    }
+
+    const Omanip<int> w = valueWidth(1);
+    writeCommented(os, "Location");
+    forAll(lines_, i)
+    {
+        os  << w << i;
+    }
+    os.endl();
+    writeCommented(os, "Time");
+    forAll(lines_, i)
+    {
+        os  << w << "h";
+    }
+    os.endl();
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::functionObjects::cpmWaveGauges::cpmWaveGauges
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    timeFunctionObject(name, runTime),
+    writeFile(runTime, name, "height", dict),
+    info_(runTime, dict),
+    lines_(),
+    names_(),
+    fixedToTank_(true),
+    relative_(false),
+    h0_(),
+    measureH0_(false),
+    s_(),
+    r2_(),
+    fluid_(),
+    h_()
+{
+    readLines(dict);
+    h_.setSize(lines_.size(), Zero);
+    h0_.setSize(lines_.size(), Zero);
+
+    read(dict);
+
+    if (relative_)
+    {
+        scalar zStill = 0;
+        if (dict.readIfPresent("stillLevel", zStill))
+        {
+            forAll(lines_, i)
+            {
+                const vector ab(lines_[i].second() - lines_[i].first());
+                const scalar ez = ab.z()/mag(ab);
+                if (mag(ez) < 1e-6)
+                {
+                    FatalIOErrorInFunction(dict)
+                        << "Entry 'stillLevel': gauge " << i
+                        << " is horizontal, so a still level z does not"
+                        << " give a height along it" << exit(FatalIOError);
+                }
+                h0_[i] = (zStill - lines_[i].first().z())/ez;
+            }
+        }
+        else if (info_.cloud())
+        {
+            measure(*info_.cloud(), h0_);
+        }
+        else
+        {
+            measureH0_ = true;
+        }
+    }
+
+    writeFileHeader();
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::functionObjects::cpmWaveGauges::read(const dictionary& dict)
+{
+    timeFunctionObject::read(dict);
+    writeFile::read(dict);
+
+    names_.clear();
+    dict.readIfPresent("names", names_);
+    if (names_.size() && names_.size() != lines_.size())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'names' has " << names_.size() << " names for "
+            << lines_.size() << " gauges: expected one per gauge"
+            << exit(FatalIOError);
+    }
+
+    fixedToTank_ = dict.getOrDefault<bool>("fixedToTank", true);
+    relative_ = dict.getOrDefault<bool>("relative", false);
+
+    return true;
+}
+
+
+bool Foam::functionObjects::cpmWaveGauges::execute()
+{
+    const cpm::cpmCloudFields* cloudPtr = info_.cloud();
+    if (!cloudPtr)
+    {
+        WarningInFunction
+            << name() << ": no cloud " << info_.cloudName()
+            << " registered at time " << time_.timeName()
+            << ": nothing measured" << endl;
+        return false;
+    }
+
+    if (measureH0_)
+    {
+        measure(*cloudPtr, h0_);
+        measureH0_ = false;
+    }
+
+    measure(*cloudPtr, h_);
+
+    if (writeToFile())
+    {
+        OFstream& os = file();
+        const Omanip<int> w = valueWidth(1);
+        os  << time_.timeName() << tab;
+        forAll(h_, i)
+        {
+            os  << w << (relative_ ? h_[i] - h0_[i] : h_[i]);
+        }
+        os.endl();
+    }
+
+    return true;
+}
+
+
+bool Foam::functionObjects::cpmWaveGauges::write()
+{
+    return true;
+}
+
+
+// ************************************************************************* //
