@@ -2,12 +2,11 @@
 
 Usage: check.py <caseDir> <endTime>
 
-1. Pressure. Reference p = rho |g| (zs - z), zs = the level of the free surface: the mean z of the
-   top layer of fluid particles flagged as free surface at the last write, i.e. where the solver imposes
-   p = 0. (The nominal depth d, top of the fluid box, lies half a spacing above the top particle centres
-   when the lattice is cell-centred; the error against rho g (d - z) is printed as well.)
-   Pass: max |p - rho g (zs - z)| over fluid particles with z < zs - 3 L0 <= 2 % of rho g d.
-   Also: |zs - d| <= L0 (the surface stays where the fluid box put it; guards the reference).
+1. Pressure, as the issue states it: max |p - rho g (d - z)| over fluid particles deeper than 3 L0 below
+   the nominal still-water level d (top of the fluid box) <= 2 % of rho g d. The solver imposes p = 0 at
+   the free-surface particle centres, half a spacing below d, so this error contains rho g L0/2 (the test
+   case has d = 30 L0: 1.67 %). The error against the level zs of the top particles is printed too.
+   Also: |zs - d| <= L0 (the surface stays where the fluid box put it).
 2. Rest: max |x(t_last) - x(t_first)| over all particles <= 0.1 L0 (the cloud keeps particle order;
    t_first is the earliest write, 0 if the solver writes the initial state).
 3. Walls: no fluid particle outside the tank box (inner wall faces) at any write time.
@@ -54,21 +53,22 @@ def main():
     worst = None
     nDeep = 0
     for i in range(n):
-        if kind[i] != 0 or x1[i][2] >= zs - 3 * L0:
+        if kind[i] != 0 or x1[i][2] >= d + tMin[2] - 3 * L0:
             continue
         nDeep += 1
         e = abs(p[i] - rho * g * (zs - x1[i][2]))
         if e > errS:
             errS, worst = e, i
         errD = max(errD, abs(p[i] - rho * g * (d + tMin[2] - x1[i][2])))
-    okP = nDeep > 0 and errS <= 0.02 * pScale
+    okP = nDeep > 0 and errD <= 0.02 * pScale
     ok &= cc.check(
         okP,
-        "hydrostatic pressure at t = %s: max |p - rho g (zs - z)| / (rho g d) <= 2 %%" % last,
-        "%.3f %% over %d fluid particles deeper than 3 L0, worst at %s p = %.2f Pa; zs = %.5g m; "
-        "against the nominal depth d = %.5g m: %.3f %%"
-        % (100 * errS / pScale, nDeep, None if worst is None else tuple(round(v, 5) for v in x1[worst]),
-           p[worst] if worst is not None else float("nan"), zs, d, 100 * errD / pScale),
+        "hydrostatic pressure at t = %s: max |p - rho g (d - z)| / (rho g d) <= 2 %%" % last,
+        "%.3f %% over %d fluid particles deeper than 3 L0 (d = %.5g m, L0/(2d) = %.2f %%); "
+        "against the top-particle level zs = %.5g m: %.3f %%, worst at %s p = %.2f Pa"
+        % (100 * errD / pScale, nDeep, d, 100 * L0 / (2 * d), zs, 100 * errS / pScale,
+           None if worst is None else tuple(round(v, 5) for v in x1[worst]),
+           p[worst] if worst is not None else float("nan")),
     )
     okS = abs(zs - (d + tMin[2])) <= L0
     ok &= cc.check(okS, "free-surface level zs within L0 of the nominal depth d",

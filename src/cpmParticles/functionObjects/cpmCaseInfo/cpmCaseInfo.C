@@ -11,14 +11,7 @@ License
 #include "dimensionedScalar.H"
 #include "mathematicalConstants.H"
 
-// The tank motion is written separately; until its header exists the tank
-// stays at the identity pose
-#if defined(__has_include)
-#  if __has_include("tankMotion.H")
-#    include "tankMotion.H"
-#    define CPM_HAVE_TANK_MOTION 1
-#  endif
-#endif
+#include "tankMotion.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -138,24 +131,14 @@ Foam::scalar Foam::cpm::cpmCaseInfo::particleVolume() const
 
 bool Foam::cpm::cpmCaseInfo::hasTankMotion() const
 {
-    #ifdef CPM_HAVE_TANK_MOTION
-    return runTime_.foundObject<cpm::tankMotion>("tankMotion");
-    #else
-    return false;
-    #endif
+    return runTime_.foundObject<tankMotion>("tankMotion");
 }
 
 
 Foam::septernion Foam::cpm::cpmCaseInfo::tankPose() const
 {
-    #ifdef CPM_HAVE_TANK_MOTION
-    if (runTime_.foundObject<cpm::tankMotion>("tankMotion"))
-    {
-        return runTime_.lookupObject<cpm::tankMotion>("tankMotion")
-            .transformation(runTime_.value());
-    }
-    #endif
-    return septernion::I;
+    const tankMotion* motion = runTime_.findObject<tankMotion>("tankMotion");
+    return motion ? motion->transformation(runTime_.value()) : septernion::I;
 }
 
 

@@ -93,6 +93,7 @@ Foam::scalar Foam::functionObjects::cpmProbes::sample
 (
     const cpm::cpmCloudFields& cloud,
     const point& x,
+    DynamicList<label>& near,
     label& nUsed
 ) const
 {
@@ -118,7 +119,18 @@ Foam::scalar Foam::functionObjects::cpmProbes::sample
     scalar nf = 0, nw = 0;
     label count = 0;
 
+    // Particles within 2 r_e: those within r_e take part, the others
+    // tell whether a wall particle has fluid neighbours
+    near.clear();
     for (label j = 0; j < n; ++j)
+    {
+        if (magSqr(space.project(xp[j] - x)) < 4*re2)
+        {
+            near.append(j);
+        }
+    }
+
+    for (const label j : near)
     {
         const vector d(space.project(xp[j] - x));
         const scalar r2 = magSqr(d);
@@ -132,6 +144,23 @@ Foam::scalar Foam::functionObjects::cpmProbes::sample
         else
         {
             nw += w;
+
+            // A wall particle without fluid within r_e has no wall
+            // condition (no pressure equation; the solver leaves 0)
+            bool wet = false;
+            for (const label k : near)
+            {
+                if
+                (
+                    kind[k] == cpm::FLUID
+                 && magSqr(space.project(xp[k] - xp[j])) < re2
+                )
+                {
+                    wet = true;
+                    break;
+                }
+            }
+            if (!wet) continue;
         }
 
         Eigen::Vector4d e;
@@ -178,7 +207,8 @@ Foam::functionObjects::cpmProbes::cpmProbes
     nFile_(),
     xGlobal_(locations_.size()),
     pValue_(locations_.size(), Zero),
-    nUsed_(locations_.size(), Zero)
+    nUsed_(locations_.size(), Zero),
+    near_(locations_.size())
 {
     if (locations_.empty())
     {
@@ -249,7 +279,8 @@ bool Foam::functionObjects::cpmProbes::execute()
     #pragma omp parallel for schedule(dynamic)
     for (label probei = 0; probei < nProbes; ++probei)
     {
-        pValue_[probei] = sample(*cloudPtr, xGlobal_[probei], nUsed_[probei]);
+        pValue_[probei] =
+            sample(*cloudPtr, xGlobal_[probei], near_[probei], nUsed_[probei]);
     }
 
     if (Pstream::master())

@@ -44,7 +44,10 @@ Description
       2. Wet: a first-order weighted least-squares fit
              p(y) ~ c0 + c . (y - x)/L0
          through the pressures of all fluid AND wall particles within r_e
-         of x, weights the Wendland C2 kernel; p(x) = c0. The fit
+         of x, weights the Wendland C2 kernel; p(x) = c0. Wall particles
+         with no fluid particle within r_e are left out: they have no
+         wall condition (no pressure equation; the solver sets them to
+         0), which matters at wall edges and corners. The fit
          reproduces any linear field exactly, whatever the particle
          distribution, so hydrostatic pressure (also in an accelerated
          frame) is exact anywhere, next to the free surface included. If
@@ -67,9 +70,11 @@ Description
         L0 = 8 mm), and is noisy by itself;
       - a fluid-only fit extrapolates half a spacing beyond its data on a
         one-sided stencil, which amplifies the particle noise.
-    The number of particles used is typically 33 (3D) / 13 (2D) for an
-    interior point on the lattice and 20-30 (3D) for a point on a wall
-    face (fluid plus two wall layers), as written in nParticles.
+    The number of particles used (written to nParticles) is, on the
+    undisturbed lattice with r_e = 2.1 L0, 33-40 (3D) / 13-14 (2D) at an
+    interior point and 30-36 (3D) / 12-16 (2D) on a wall face or a wall
+    edge (fluid plus the wall particles of both layers that have fluid
+    neighbours; testFunctionObjects).
 
 Usage
     \verbatim
@@ -113,6 +118,7 @@ SourceFiles
 #include "OFstream.H"
 #include "pointField.H"
 #include "wordList.H"
+#include "DynamicList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -150,6 +156,9 @@ class cpmProbes
         scalarField pValue_;
         labelList nUsed_;
 
+        //- Per probe: the particles within 2 r_e (only grows)
+        List<DynamicList<label>> near_;
+
 
     // Private Member Functions
 
@@ -162,6 +171,7 @@ class cpmProbes
         (
             const cpm::cpmCloudFields& cloud,
             const point& x,
+            DynamicList<label>& near,
             label& nUsed
         ) const;
 

@@ -140,30 +140,68 @@ Foam::scalar Foam::functionObjects::cpmWaveGauges::elevation
     }
     const label m = s_.size();
 
-    // 2. alpha from the end of the line down; first crossing of 1/2
-    const label nSamples = label(std::ceil(4*len/info_.L0()));
-    const scalar ds = len/nSamples;
-    scalar sPrev = len, aPrev = 0;
-    for (label k = 0; k <= nSamples; ++k)
+    auto alphaAt = [&](const scalar sk)
     {
-        const scalar sk = len - k*ds;
         scalar nf = 0, nw = 0;
         for (label j = 0; j < m; ++j)
         {
             const scalar w = info_.kernel(r2_[j] + sqr(s_[j] - sk));
             if (fluid_[j]) nf += w; else nw += w;
         }
-        const scalar ak = info_.alpha(nf, nw);
-        if (ak >= 0.5)
+        return info_.alpha(nf, nw) - 0.5;
+    };
+
+    // 2. alpha from the end of the line down, every L0/4, to bracket the
+    //    first crossing of 1/2 (the tolerance keeps the count from
+    //    depending on round-off in len)
+    const label nSamples = label(std::ceil(4*len/info_.L0() - 1e-6));
+    const scalar ds = len/nSamples;
+    scalar sHi = len;
+    scalar fHi = alphaAt(sHi);
+    if (fHi >= 0)
+    {
+        return len;
+    }
+    for (label k = 1; k <= nSamples; ++k)
+    {
+        scalar sLo = len - k*ds;
+        scalar fLo = alphaAt(sLo);
+        if (fLo < 0)
         {
-            if (k == 0)
-            {
-                return len;
-            }
-            return sk + (ak - 0.5)/(ak - aPrev)*(sPrev - sk);
+            sHi = sLo;
+            fHi = fLo;
+            continue;
         }
-        sPrev = sk;
-        aPrev = ak;
+
+        // 3. The level itself, by regula falsi (Illinois), so that the
+        //    result does not depend on where the samples fall
+        scalar sl = sLo, fl = fLo, sh = sHi, fh = fHi;
+        scalar sx = sl;
+        int side = 0;
+        for (label iter = 0; iter < 30; ++iter)
+        {
+            sx = (sl*fh - sh*fl)/(fh - fl);
+            const scalar fx = alphaAt(sx);
+            if (mag(fx) < 1e-12 || mag(sh - sl) < 1e-12*len)
+            {
+                break;
+            }
+            if (fx >= 0)
+            {
+                sl = sx;
+                fl = fx;
+                if (side == -1) fh *= 0.5;
+                side = -1;
+            }
+            else
+            {
+                sh = sx;
+                fh = fx;
+                if (side == 1) fl *= 0.5;
+                side = 1;
+            }
+        }
+        return sx;
     }
 
     return 0;
@@ -210,13 +248,16 @@ void Foam::functionObjects::cpmWaveGauges::writeFileHeader()
         {
             ends<< "  " << names_[i];
         }
-        writeHeaderValue(os, "Location " + Foam::name(i), ends.str());
+        writeHeaderValue
+        (
+            os, "Location " + Foam::name(i), ends.str().c_str()
+        );
     }
     writeHeaderValue
     (
         os,
         "Frame",
-        string(fixedToTank_ ? "tank (lines move with the tank)" : "global")
+        fixedToTank_ ? "tank (lines move with the tank)" : "global"
     );
     if (relative_)
     {

@@ -29,8 +29,8 @@ Description
       1. the fluid and wall particles within r_e of the line are gathered
          once per gauge and step;
       2. alpha is sampled on the line every L0/4 from its end down to its
-         start; h is the first (highest) crossing of 1/2, interpolated
-         linearly between the two samples around it;
+         start; h is the first (highest) crossing of 1/2, solved for
+         within the two samples around it;
       3. h = 0 if alpha stays below 1/2 (dry gauge), h = line length if it
          is above 1/2 at the end (submerged gauge).
     alpha accounts for the wall particles, so a gauge next to or on a wall
@@ -39,9 +39,12 @@ Description
     positions (no jumps of a particle spacing as with "the highest
     particle near the line"), and lone droplets or pairs above the surface
     (alpha below 0.48) are ignored; a connected sheet or blob of liquid
-    above the surface is, as for a real gauge, read as the surface. On a
-    flat surface of the undisturbed lattice the error is a few percent of
-    L0 (see testFunctionObjects).
+    above the surface is, as for a real gauge, read as the surface. The
+    level is found by regula falsi inside the bracketing L0/4 interval, so
+    it does not depend on where the samples fall. On a flat surface of the
+    undisturbed lattice (d half a spacing above the top layer) the error
+    is about 0.01 L0, in the open as next to a wall, in 3D and 2D
+    (testFunctionObjects).
 
     With 'relative yes' the output is h - h0, h0 the still level of each
     gauge: from the entry stillLevel (the tank-frame z of the still

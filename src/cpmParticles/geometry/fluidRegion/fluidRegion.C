@@ -52,19 +52,40 @@ Foam::cpm::fluidRegion::fluidRegion
         }
         box_ = boundBox(lo, hi);
     }
-    else if (t == "depth")
+    else if (t == "depth" || t == "fillRatio")
     {
-        type_ = regionType::depth;
-        depth_ = dict.get<scalar>("depth");
-
+        // Any tank: the bounding box cut at the level, the tank's inside
+        // test does the rest
         const scalar H = tankBounds.span().z();
-        if (depth_ <= 0 || depth_ > H)
+
+        if (t == "depth")
         {
-            FatalIOErrorInFunction(dict)
-                << "Entry 'depth' of 'fluid' is " << depth_
-                << ": expected 0 < depth <= tank height " << H
-                << exit(FatalIOError);
+            type_ = regionType::depth;
+            depth_ = dict.get<scalar>("depth");
+
+            if (!(depth_ > 0 && depth_ <= H))
+            {
+                FatalIOErrorInFunction(dict)
+                    << "Entry 'depth' of 'fluid' is " << depth_
+                    << ": expected 0 < depth <= tank height " << H
+                    << exit(FatalIOError);
+            }
         }
+        else
+        {
+            type_ = regionType::fillRatio;
+            const scalar r = dict.get<scalar>("fillRatio");
+
+            if (!(r > 0 && r <= 1))
+            {
+                FatalIOErrorInFunction(dict)
+                    << "Entry 'fillRatio' of 'fluid' is " << r
+                    << ": expected 0 < fillRatio (= depth/tank height) <= 1"
+                    << exit(FatalIOError);
+            }
+            depth_ = r*H;
+        }
+
         point hi(tankBounds.max());
         hi.z() = tankBounds.min().z() + depth_;
         box_ = boundBox(tankBounds.min(), hi);
@@ -73,7 +94,7 @@ Foam::cpm::fluidRegion::fluidRegion
     {
         FatalIOErrorInFunction(dict)
             << "Entry 'type' of 'fluid' is '" << t
-            << "': expected box or depth" << exit(FatalIOError);
+            << "': expected box, depth or fillRatio" << exit(FatalIOError);
     }
 }
 

@@ -13,14 +13,21 @@ Description
 Usage
     The fluid sub-dictionary of constant/tankProperties:
     \table
-        Property | Description                              | Required
-        type     | box or depth                             | yes
-        min, max | corners of the liquid box (type box)     | box
-        depth    | liquid depth above the tank bottom [m]   | depth
+        Property  | Description                                 | Required
+        type      | box, depth or fillRatio                     | yes
+        min, max  | corners of the liquid box (type box)        | box
+        depth     | liquid depth above the tank bottom [m]      | depth
+        fillRatio | depth / tank height, 0 < fillRatio <= 1     | fillRatio
     \endtable
 
-    With type depth the liquid fills the tank up to z = zBottom + depth
-    (z is the vertical: the out-of-plane direction in 2D must be x or y).
+    With type depth (or fillRatio) the liquid fills the tank, whatever its
+    shape, up to the level z = zmin + depth, zmin and the height being
+    those of the tank's bounding box (z is the vertical: the out-of-plane
+    direction in 2D must be x or y):
+    \verbatim
+    fluid { type depth;     depth     0.185; }
+    fluid { type fillRatio; fillRatio 0.5;   }
+    \endverbatim
 
 SourceFiles
     fluidRegion.C
@@ -48,7 +55,7 @@ class fluidRegion
 {
 public:
 
-    enum class regionType { box, depth };
+    enum class regionType { box, depth, fillRatio };
 
 
 private:
@@ -88,6 +95,10 @@ public:
 
         //- The still-water level z
         scalar surfaceHeight() const { return box_.max().z(); }
+
+        //- Liquid depth above the tank bottom (types depth and fillRatio;
+        //  0 for type box)
+        scalar depth() const { return depth_; }
 
         const dictionary& dict() const { return dict_; }
 };

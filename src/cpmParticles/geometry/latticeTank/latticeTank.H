@@ -24,8 +24,8 @@ Description
         site stands for the cube L0^3 around it, and counting the cubes
         whose centre is inside is the unbiased estimate of the liquid
         volume. A rule "at least L0/2 from the surface" would lose a layer
-        L0/2 thick along every oblique wall (see testTankGeometry for the
-        figures). On walls aligned with the
+        L0/2 thick along every oblique wall (-2 to -3 % of the liquid in
+        the chamfered test tank at L0 = 9.25 mm). On walls aligned with the
         lattice (faces of the bounding box) the two rules coincide, and so
         does the box tank's: its fluid sites are the sites inside the box.
       - wall: the site is outside the domain and its Euclidean distance to
@@ -41,10 +41,17 @@ Description
         so farther than r_e from every fluid site (for nLayers = 2 only the
         8 outermost corner sites, at 2.6 L0).
 
-    A lattice site exactly on an oblique wall (e.g. a 45 degree chamfer
-    whose width is a whole number of spacings) is fluid; on such walls the
-    liquid volume is then over-estimated by up to half a lattice plane
-    (A L0/(2 sqrt 2) for a 45 degree wall of area A).
+    Volume error: a wall aligned with the lattice is exact (when its
+    distance from the min faces is a whole number of spacings, like the
+    level of the fluid region: otherwise the count is off by up to half a
+    layer). A 45 degree chamfer is parallel to lattice planes L0/sqrt(2)
+    apart, so the lattice staircase sits at the same place along its whole
+    length and the volume is off by up to A L0/(2 sqrt 2) (A: chamfer area
+    below the level), with either sign depending on where the chamfer cuts
+    the lattice; a lattice site exactly on a wall (tie) counts as fluid.
+    Other angles and curved walls average out as L0 falls (a cylinder of
+    radius R: +1.3 % at R = 15 L0, +0.6 % at 20 L0, +0.03 % at 30 L0).
+    testTankGeometry measures these errors.
 
 SourceFiles
     latticeTank.C

@@ -122,7 +122,7 @@ void Foam::cpm::tankMotion::collectTables
 (
     const dictionary& d,
     DynamicList<tableRange>& tables
-) const
+)
 {
     const word type(d.get<word>("solidBodyMotionFunction"));
     const dictionary& c = d.optionalSubDict(type + "Coeffs");
@@ -174,6 +174,10 @@ void Foam::cpm::tankMotion::collectTables
             }
         }
     }
+    else if (type == "axisRotationMotion")
+    {
+        axisRotation_ = true;
+    }
     else if (type == "drivenLinearMotion")
     {
         // It integrates a velocity field of another solver step by step
@@ -193,7 +197,9 @@ Foam::scalar Foam::cpm::tankMotion::evaluationTime(const scalar t) const
 {
     if (tables_.empty())
     {
-        return t;
+        // v1912 axisRotationMotion: quaternion(omega/mag(omega), ...) with
+        // omega = t*radialVelocity; 1e-150 keeps mag(omega)^2 a normal double
+        return (axisRotation_ && t == 0) ? 1e-150 : t;
     }
 
     for (const tableRange& r : tables_)
@@ -228,7 +234,7 @@ Foam::scalar Foam::cpm::tankMotion::evaluationTime(const scalar t) const
         }
     }
 
-    return te;
+    return (axisRotation_ && te == 0) ? 1e-150 : te;
 }
 
 
@@ -257,7 +263,8 @@ Foam::cpm::tankMotion::tankMotion(const Time& runTime)
     tables_(),
     tMin_(-GREAT),
     tMax_(GREAT),
-    h_(1e-3)
+    h_(1e-3),
+    axisRotation_(false)
 {
     IOobject io
     (

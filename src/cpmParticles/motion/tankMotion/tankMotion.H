@@ -42,9 +42,14 @@ Description
     rotation about any centre is right). Step h = 1e-3 s by default
     (errors about h^4/30 |x^(5)| and h^4/90 |x^(6)| plus round-off
     ~5 eps |x|/h^2: below 1e-7 relative for sloshing frequencies up to
-    20 rad/s), at most a quarter of the smallest table interval and a
-    tenth of the table's time range; set it with the optional top-level
-    entry differenceStep.
+    20 rad/s; measured: 1e-9 relative at 18.9 rad/s), reduced to a tenth
+    of the tables' common time range and to a quarter of a
+    tabulated6DoFMotion table's first interval if those are shorter; set
+    it with the optional top-level entry differenceStep. Where the motion
+    itself has a kink (linear table interpolation at its rows, the end of
+    a ramp) the differences average over +-2 steps.
+    Not thread-safe (one private Time): call it from one thread; the loop
+    over the points inside is OpenMP-parallel.
 
     Tables (tabulated6DoFMotion, tabulatedMotionFile, also inside
     multiMotion): a time outside the table's range (beyond 1e-10 of the
@@ -54,6 +59,8 @@ Description
     Such tables are therefore evaluated at t0 + max(1e-12 (t1 - t0), one
     ulp of t0) for t in [t0, t0 + that offset): the result differs from
     the first row by about 1e-12 of the first interval's change.
+    Likewise v1912's axisRotationMotion divides 0/0 at t = 0 (NaN, or
+    SIGFPE with FOAM_SIGFPE): t = 0 is evaluated at t = 1e-150 (identity).
 
     Registered in the Time under the name "tankMotion" (NO_READ, NO_WRITE):
         const cpm::tankMotion& tank = cpm::tankMotion::New(runTime);
@@ -150,6 +157,9 @@ private:
         //- Finite-difference step [s]
         scalar h_;
 
+        //- An axisRotationMotion is used (v1912: 0/0 at t = 0)
+        bool axisRotation_;
+
 
     // Private Member Functions
 
@@ -157,12 +167,13 @@ private:
         //  false: at rest
         bool findMotionDict(const dictionary& meshDict);
 
-        //- Time ranges of the tables used by the function dictionary d
+        //- Time ranges of the tables used by the function dictionary d;
+        //  notes an axisRotationMotion
         void collectTables
         (
             const dictionary& d,
             DynamicList<tableRange>& tables
-        ) const;
+        );
 
         //- The time the function is evaluated at for t (range check and
         //  the v1912 first-time guard)

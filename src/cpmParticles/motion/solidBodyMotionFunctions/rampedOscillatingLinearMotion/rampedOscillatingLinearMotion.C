@@ -67,10 +67,8 @@ Foam::solidBodyMotionFunctions::rampedOscillatingLinearMotion::rampedAmplitude
     const scalar t
 ) const
 {
-    if (t <= 0)
-    {
-        return 0;
-    }
+    // Also for t < 0: continuing the ramp keeps the motion smooth through
+    // t = 0, so differences there give the t -> 0+ values
     if (t >= rampTime_)
     {
         return amplitude_;

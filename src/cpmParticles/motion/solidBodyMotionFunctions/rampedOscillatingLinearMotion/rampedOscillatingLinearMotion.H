@@ -12,12 +12,16 @@ Description
     the amplitude (paper Section 3):
 
         d(t) = A(t) sin(omega t + phase) e,
-        A(t) = amplitude*min(max(t, 0)/rampTime, 1)
+        A(t) = amplitude*min(t/rampTime, 1)
 
-    e = direction/|direction|. Before t = 0 the tank is at its reference
-    pose (A = 0); rampTime 0 means no ramp. With phase = pi (as on the
-    paper's shake table) both displacement and velocity are zero at t = 0,
-    so the liquid starts without a jerk.
+    e = direction/|direction|; rampTime 0 means no ramp. With phase = pi
+    (as on the paper's shake table) displacement and velocity are zero at
+    t = 0, so the liquid starts without a jerk. The ramp formula is also
+    used for t < 0 (d is then an even function of t for phase pi, tiny
+    for small |t|): the motion stays smooth through t = 0, so the
+    finite-difference velocity and acceleration of cpm::tankMotion at a
+    start time of 0 are the t -> 0+ values (U = 0, A = -2 A0 omega/t_r e
+    for phase pi) instead of a mean over a kink. Cases start at t >= 0.
 
     Part of OpenFOAM's own solidBodyMotionFunction table (libcpmParticles),
     so interFoam can use it with libs ("libcpmParticles.so").

@@ -73,15 +73,9 @@ Foam::solidBodyMotionFunctions::rampedOscillatingRotatingMotion::angles
     const scalar t
 ) const
 {
-    scalar ramp = 1;
-    if (t <= 0)
-    {
-        ramp = 0;
-    }
-    else if (t < rampTime_)
-    {
-        ramp = t/rampTime_;
-    }
+    // Also for t < 0: continuing the ramp keeps the motion smooth through
+    // t = 0, so differences there give the t -> 0+ values
+    const scalar ramp = (t < rampTime_) ? t/rampTime_ : 1;
 
     return Vector2D<scalar>
     (

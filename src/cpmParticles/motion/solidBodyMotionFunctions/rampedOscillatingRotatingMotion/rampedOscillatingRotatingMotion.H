@@ -13,7 +13,11 @@ Description
 
         roll(t)  = R(t) rollAmplitude  sin(rollOmega t  + rollPhase)
         pitch(t) = R(t) pitchAmplitude sin(pitchOmega t + pitchPhase)
-        R(t)     = min(max(t, 0)/rampTime, 1)     (R = 1 if rampTime = 0)
+        R(t)     = min(t/rampTime, 1)     (R = 1 if rampTime = 0)
+
+    The ramp formula is also used for t < 0, so the motion is smooth
+    through t = 0 and the finite differences of cpm::tankMotion at a start
+    time of 0 give the t -> 0+ values. Cases start at t >= 0.
 
         x = Q (x0 - origin) + origin,   Q = Rx(roll) Ry(pitch)
 
