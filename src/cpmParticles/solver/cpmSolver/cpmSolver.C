@@ -198,10 +198,42 @@ bool Foam::cpm::cpmSolver::checkState()
     // wall condition failed, and that is trouble
     label deepest = -1;
     scalar depth = 0;
-    nReflected_ = tank_->reflect
-    (
-        cloud_.positions(), cloud_.U(), nFluid_, deepest, depth
-    );
+    if (motion_.moving())
+    {
+        // Reflect in the tank frame with the velocity relative to the wall
+        const scalar t = runTime_.value();
+        fluidInTankFrame(t);
+        const septernion T(motion_.transformation(t));
+        vectorField& Ug = cloud_.U();
+        vectorField Urel(nFluid_);
+        for (label i = 0; i < nFluid_; ++i)
+        {
+            Urel[i] = T.r().invTransform(Ug[i] - URigid_[i]);
+        }
+        pointField xT(xTank_);
+        nReflected_ = tank_->reflect(xT, Urel, nFluid_, deepest, depth);
+        if (nReflected_)
+        {
+            vectorField& xg = cloud_.positions();
+            for (label i = 0; i < nFluid_; ++i)
+            {
+                if (xT[i] != xTank_[i])
+                {
+                    xg[i] = T.transformPoint(xT[i]);
+                    Ug[i] = space_.project(T.r().transform(Urel[i]) + URigid_[i]);
+                    xTank_[i] = xT[i];
+                }
+            }
+        }
+    }
+    else
+    {
+        nReflected_ = tank_->reflect
+        (
+            cloud_.positions(), cloud_.U(), nFluid_, deepest, depth
+        );
+        fluidInTankFrame(runTime_.value());
+    }
     if (depth > 0.5*space_.L0)
     {
         setTrouble
@@ -217,7 +249,7 @@ bool Foam::cpm::cpmSolver::checkState()
     #pragma omp parallel for schedule(static) reduction(max:out)
     for (label i = 0; i < nFluid_; ++i)
     {
-        if (!tank_->inside(x[i]))
+        if (!tank_->inside(xTank_[i]))
         {
             out = max(out, i);
         }
@@ -240,6 +272,59 @@ void Foam::cpm::cpmSolver::writeOutline() const
         Info<< "Wrote the tank outline to " << meshDir << nl;
     }
     tankOutlineMesh::writeCaseFoam(runTime_);
+}
+
+
+void Foam::cpm::cpmSolver::moveWalls(const scalar t)
+{
+    motion_.kinematics(t, x0Wall_, xWallNew_, UWallNew_, AWallNew_);
+
+    vectorField& x = cloud_.positions();
+    vectorField& U = cloud_.U();
+    const label nW = x0Wall_.size();
+
+    #pragma omp parallel for schedule(static)
+    for (label w = 0; w < nW; ++w)
+    {
+        const label i = nFluid_ + w;
+        if (space_.twoD())
+        {
+            // The particles stay in their plane
+            const scalar c = x[i][space_.normal];
+            x[i] = xWallNew_[w];
+            x[i][space_.normal] = c;
+        }
+        else
+        {
+            x[i] = xWallNew_[w];
+        }
+        U[i] = space_.project(UWallNew_[w]);
+        wallAcc_[i] = space_.project(AWallNew_[w]);
+    }
+}
+
+
+void Foam::cpm::cpmSolver::fluidInTankFrame(const scalar t)
+{
+    const vectorField& x = cloud_.positions();
+    xTank_.setSize(nFluid_);
+
+    if (!motion_.moving())
+    {
+        for (label i = 0; i < nFluid_; ++i)
+        {
+            xTank_[i] = x[i];
+        }
+        return;
+    }
+
+    const septernion T(motion_.transformation(t));
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < nFluid_; ++i)
+    {
+        xTank_[i] = T.invTransformPoint(x[i]);
+    }
+    motion_.kinematics(t, xTank_, xDummy_, URigid_, ARigid_);
 }
 
 
@@ -310,6 +395,8 @@ Foam::cpm::cpmSolver::cpmSolver(Time& runTime)
     nWallLayers_(0),
     tank_(),
     fluid_(),
+    motion_(tankMotion::New(runTime)),
+    x0Wall_(),
     weight_
     (
         (space_.read(cpmDict_),
@@ -465,6 +552,50 @@ Foam::cpm::cpmSolver::cpmSolver(Time& runTime)
         }
     }
 
+    // Wall particles: tank-frame reference positions; a generated cloud is
+    // put at the tank's pose at the start time, the liquid at rest
+    // relative to the tank
+    {
+        vectorField& x = cloud_.positions();
+        const label nW = cloud_.size() - nFluid_;
+        x0Wall_.setSize(nW);
+        const scalar t0 = runTime.value();
+        if (motion_.moving())
+        {
+            const septernion T(motion_.transformation(t0));
+            if (cloud_.wasRead())
+            {
+                for (label w = 0; w < nW; ++w)
+                {
+                    x0Wall_[w] = T.invTransformPoint(x[nFluid_ + w]);
+                }
+            }
+            else
+            {
+                pointField x0(x);
+                pointField xg;
+                vectorField Ug, Ag;
+                motion_.kinematics(t0, x0, xg, Ug, Ag);
+                forAll(x, i)
+                {
+                    x[i] = xg[i];
+                    cloud_.U()[i] = space_.project(Ug[i]);
+                }
+                for (label w = 0; w < nW; ++w)
+                {
+                    x0Wall_[w] = x0[nFluid_ + w];
+                }
+            }
+        }
+        else
+        {
+            for (label w = 0; w < nW; ++w)
+            {
+                x0Wall_[w] = x[nFluid_ + w];
+            }
+        }
+    }
+
     // Log the active models
     Info<< nl << "cpmSloshFoam: Consistent Particle Method, "
         << space_.nDims << "D";
@@ -491,6 +622,8 @@ Foam::cpm::cpmSolver::cpmSolver(Time& runTime)
         << mass_ << " kg" << nl << "    ";
     tank_->writeInfo(Info);
     Info<< "    ";
+    motion_.writeInfo(Info);
+    Info<< "    ";
     freeSurface_->writeInfo(Info);
     Info<< nl << "    ";
     ops_.writeInfo(Info);
@@ -507,6 +640,10 @@ Foam::cpm::cpmSolver::cpmSolver(Time& runTime)
         << cloud_.size() - nFluid_ << " wall" << nl << endl;
 
     wallAcc_.setSize(cloud_.size(), Zero);
+    if (motion_.moving())
+    {
+        moveWalls(runTime.value());
+    }
 
     writeOutline();
 
@@ -569,6 +706,12 @@ bool Foam::cpm::cpmSolver::evolve()
     const vector g(g_.value());
 
     auto t0 = std::chrono::steady_clock::now();
+
+    // 0. Walls to the tank's pose at the new time
+    if (motion_.moving())
+    {
+        moveWalls(runTime_.value());
+    }
 
     // 1. Predictor, viscous term from the previous step's operators
     Ustar_.resize(n);
@@ -657,6 +800,14 @@ bool Foam::cpm::cpmSolver::evolve()
         << " update " << timings_.update << nl;
 
     const bool ok = checkState();
+
+    if (motion_.moving() && runTime_.writeTime())
+    {
+        tank_->outline().writeMoved
+        (
+            runTime_, motion_.transformation(runTime_.value())
+        );
+    }
     if (nReflected_)
     {
         Info<< "cpm: " << nReflected_

@@ -60,6 +60,8 @@ SourceFiles
 #include "tankShape.H"
 #include "fluidRegion.H"
 #include "cpmCloudFields.H"
+#include "tankMotion.H"
+#include "tankOutlineMesh.H"
 #include "IOdictionary.H"
 #include "uniformDimensionedFields.H"
 #include <chrono>
@@ -115,6 +117,12 @@ private:
         autoPtr<tankShape> tank_;
         autoPtr<fluidRegion> fluid_;
 
+        //- Tank kinematics from constant/dynamicMeshDict (registered)
+        const tankMotion& motion_;
+
+        //- Wall particle positions in the tank frame
+        pointField x0Wall_;
+
         densityWeight weight_;
 
         //- Particle mass, Eq. (6)
@@ -142,6 +150,13 @@ private:
             vectorField Ustar_;
             vectorField wallAcc_;
             scalarField source_;
+            pointField xWallNew_;
+            vectorField UWallNew_;
+            vectorField AWallNew_;
+            pointField xTank_;
+            vectorField URigid_;
+            vectorField ARigid_;
+            pointField xDummy_;
 
         label nFluid_;
         label nIsolated_;
@@ -185,6 +200,14 @@ private:
 
         //- Write constant/polyMesh and case.foam if not there
         void writeOutline() const;
+
+        //- Wall particles to the tank pose at time t (positions, velocity,
+        //  acceleration for the wall pressure condition)
+        void moveWalls(const scalar t);
+
+        //- Fluid positions in the tank frame into xTank_ (and, moving, the
+        //  rigid-body velocity of the tank at them into URigid_)
+        void fluidInTankFrame(const scalar t);
 
         //- Elapsed seconds since t0, and reset t0
         static scalar lap(std::chrono::steady_clock::time_point& t0);
