@@ -200,6 +200,57 @@ static void hydrostaticWallTest()
     );
 }
 
+//- A tank filled to the ceiling: no free-surface particle, so the block is
+//  pinned at its highest fluid particle; the pressure is then hydrostatic
+//  from there and the solve converges
+static void shutInTest()
+{
+    spaceInfo s; s.nDims = 3; s.L0 = 0.01;
+    const scalar re = 2.1*s.L0, rho0 = 1000, gz = 9.81;
+    const label n = 6, h = 8;
+    DynamicList<vector> xs; DynamicList<label> ks;
+    for (label k = 0; k < h; ++k)
+    for (label j = 0; j < n; ++j)
+    for (label i = 0; i < n; ++i)
+    {
+        xs.append(vector((i + 0.5)*s.L0, (j + 0.5)*s.L0, (k + 0.5)*s.L0));
+        ks.append(FLUID);
+    }
+    for (label k = -2; k < h + 2; ++k)
+    for (label j = -2; j < n + 2; ++j)
+    for (label i = -2; i < n + 2; ++i)
+    {
+        if (i >= 0 && i < n && j >= 0 && j < n && k >= 0 && k < h) continue;
+        xs.append(vector((i + 0.5)*s.L0, (j + 0.5)*s.L0, (k + 0.5)*s.L0));
+        ks.append(WALL);
+    }
+    vectorField x(xs); labelList kind(ks);
+    const label N = x.size();
+    boolList isFree(N, false);
+    cellLinkedList cll(s); neighbourList nbr; cll.build(x, re, nbr);
+    dictionary d;
+    taylorOperators ops(s, re, d); ops.update(x, kind, nbr);
+    densityWeight w(re, 3, d);
+    pressureEquation ppe(s);
+    ppe.assemble(x, kind, isFree, nbr, ops, w, scalarField(N, Zero), rho0,
+        vector(0, 0, -gz), vectorField(N, Zero));
+    scalarField p(N, Zero);
+    autoPtr<cpmLinearSolver> solver(gmres());
+    solverPerformance perf = ppe.solve(solver(), p);
+    const scalar zTop = (h - 0.5)*s.L0;
+    scalar err = 0;
+    forAll(x, i)
+    {
+        if (kind[i] == FLUID) err = max(err, mag(p[i] - rho0*gz*(zTop - x[i].z())));
+    }
+    check
+    (
+        ppe.nPinned() == 1 && perf.converged() && err < 1e-6*rho0*gz*zTop,
+        "3D: a tank filled to the ceiling (no free surface) is pinned and solves",
+        fmt("%g block pinned, converged %g, max err vs hydrostatic from the top %.1e Pa", ppe.nPinned(), perf.converged(), err)
+    );
+}
+
 int main(int argc, char* argv[])
 {
     spaceInfo s3; s3.nDims = 3;
@@ -207,6 +258,7 @@ int main(int argc, char* argv[])
     manufacturedTest(s3, "3D", labelList({8, 12, 16}));
     manufacturedTest(s2, "2D", labelList({16, 32, 64}));
     hydrostaticWallTest();
+    shutInTest();
     Info<< "testPressureEquation: " << nFailed << " failed" << endl;
     return nFailed ? 1 : 0;
 }

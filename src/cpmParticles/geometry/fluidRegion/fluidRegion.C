@@ -7,6 +7,9 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "fluidRegion.H"
+#include "mathematicalConstants.H"
+
+#include <cmath>
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -19,7 +22,15 @@ Foam::cpm::fluidRegion::fluidRegion
     dict_(dict),
     type_(regionType::box),
     box_(),
-    depth_(0)
+    depth_(0),
+    level_(0),
+    elevation_(elevationType::flat),
+    amplitude_(0),
+    axis_(0),
+    sMin_(0),
+    length_(0),
+    waveNumber_(0),
+    tol_(1e-9*mag(tankBounds.span()))
 {
     const word t(dict.get<word>("type"));
 
@@ -96,6 +107,146 @@ Foam::cpm::fluidRegion::fluidRegion
             << "Entry 'type' of 'fluid' is '" << t
             << "': expected box, depth or fillRatio" << exit(FatalIOError);
     }
+
+    level_ = box_.max().z();
+
+    if (dict.found("surfaceElevation"))
+    {
+        if (!dict.isDict("surfaceElevation"))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'surfaceElevation' of 'fluid' must be a"
+                << " sub-dictionary { type cosine|tilt; amplitude ...; ... }"
+                << exit(FatalIOError);
+        }
+        readElevation(dict.subDict("surfaceElevation"), tankBounds);
+    }
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::cpm::fluidRegion::readElevation
+(
+    const dictionary& eDict,
+    const boundBox& tankBounds
+)
+{
+    const word t(eDict.get<word>("type"));
+    if (t == "cosine")
+    {
+        elevation_ = elevationType::cosine;
+    }
+    else if (t == "tilt")
+    {
+        elevation_ = elevationType::tilt;
+    }
+    else
+    {
+        FatalIOErrorInFunction(eDict)
+            << "Entry 'type' of 'fluid/surfaceElevation' is '" << t
+            << "': expected cosine or tilt" << exit(FatalIOError);
+    }
+
+    const word dir(eDict.get<word>("direction"));
+    if (dir == "x")
+    {
+        axis_ = 0;
+    }
+    else if (dir == "y")
+    {
+        axis_ = 1;
+    }
+    else
+    {
+        FatalIOErrorInFunction(eDict)
+            << "Entry 'direction' of 'fluid/surfaceElevation' is '" << dir
+            << "': expected x or y (a horizontal axis; z is the vertical)"
+            << exit(FatalIOError);
+    }
+
+    sMin_ = box_.min()[axis_];
+    length_ = box_.span()[axis_];
+    if (!(length_ > tol_))
+    {
+        FatalIOErrorInFunction(eDict)
+            << "Entry 'direction' of 'fluid/surfaceElevation' is " << dir
+            << ", along which the liquid has no extent (" << length_
+            << " m): in 2D use the in-plane horizontal axis"
+            << exit(FatalIOError);
+    }
+
+    amplitude_ = eDict.get<scalar>("amplitude");
+    const scalar zBottom = box_.min().z();
+    const scalar zTop = tankBounds.max().z();
+    if
+    (
+        !std::isfinite(amplitude_)
+     || !(level_ - mag(amplitude_) > zBottom)
+     || level_ + mag(amplitude_) > zTop + tol_
+    )
+    {
+        FatalIOErrorInFunction(eDict)
+            << "Entry 'amplitude' of 'fluid/surfaceElevation' is "
+            << amplitude_ << ": expected |amplitude| < "
+            << level_ - zBottom << " (the still depth, so that the surface"
+            << " stays above the bottom) and <= " << zTop - level_
+            << " (the room above the still level " << level_ << ")"
+            << exit(FatalIOError);
+    }
+
+    const bool hasMode = eDict.found("mode");
+    const bool hasLambda = eDict.found("wavelength");
+
+    if (elevation_ == elevationType::tilt)
+    {
+        if (hasMode || hasLambda)
+        {
+            FatalIOErrorInFunction(eDict)
+                << "Entry '" << (hasMode ? "mode" : "wavelength")
+                << "' of 'fluid/surfaceElevation' is for type cosine only:"
+                << " a tilt is z0 + amplitude (s - s_c)/(l/2)"
+                << exit(FatalIOError);
+        }
+    }
+    else
+    {
+        if (hasMode == hasLambda)
+        {
+            FatalIOErrorInFunction(eDict)
+                << "Entries of 'fluid/surfaceElevation' (type cosine): give"
+                << " exactly one of 'mode' (m >= 1, wavelength 2 l/m) and"
+                << " 'wavelength' [m]" << exit(FatalIOError);
+        }
+        scalar lambda = 0;
+        if (hasMode)
+        {
+            const label m = eDict.get<label>("mode");
+            if (m < 1)
+            {
+                FatalIOErrorInFunction(eDict)
+                    << "Entry 'mode' of 'fluid/surfaceElevation' is " << m
+                    << ": expected an integer >= 1" << exit(FatalIOError);
+            }
+            lambda = 2*length_/m;
+        }
+        else
+        {
+            lambda = eDict.get<scalar>("wavelength");
+            if (!(lambda > 0) || !std::isfinite(lambda))
+            {
+                FatalIOErrorInFunction(eDict)
+                    << "Entry 'wavelength' of 'fluid/surfaceElevation' is "
+                    << lambda << ": expected > 0 [m]" << exit(FatalIOError);
+            }
+        }
+        waveNumber_ = constant::mathematical::twoPi/lambda;
+    }
+
+    // Bounding box up to the crests; the test of contains() does the rest
+    point hi(box_.max());
+    hi.z() = level_ + mag(amplitude_);
+    box_ = boundBox(box_.min(), hi);
 }
 
 

@@ -148,6 +148,100 @@ void Foam::cpm::pressureEquation::assemble
     }
 
     A_.finalise();
+
+    pinFloatingBlocks(x, kind, nbr);
+}
+
+
+void Foam::cpm::pressureEquation::pinFloatingBlocks
+(
+    const vectorField& x,
+    const UList<label>& kind,
+    const neighbourList& nbr
+)
+{
+    // A block of unknowns that touches no Dirichlet particle (liquid shut
+    // in by walls with no free-surface particle: a pocket in a corner, a
+    // drop stuck under the ceiling) fixes its pressure only up to a
+    // constant and makes the matrix singular. Such a block gets p = 0 at
+    // its highest fluid particle, as if that were its free surface.
+    const label nRows = particleOf_.size();
+    block_.resize(nRows);
+    queue_.resize(nRows);
+
+    label nQueue = 0;
+    for (label r = 0; r < nRows; ++r)
+    {
+        const label i = particleOf_[r];
+        bool grounded = false;
+        for (label k = nbr.begin(i); k < nbr.end(i) && !grounded; ++k)
+        {
+            const label j = nbr[k];
+            grounded = rowOf_[j] < 0
+                && (kind[i] == FLUID || kind[j] == FLUID);
+        }
+        block_[r] = grounded ? 0 : -1;
+        if (grounded) queue_[nQueue++] = r;
+    }
+
+    const DynamicList<label>& start = A_.rowStarts();
+    const DynamicList<label>& cols = A_.cols();
+
+    // Breadth-first from the grounded rows (the pattern is symmetric in
+    // structure: fluid-fluid and fluid-wall couplings go both ways)
+    auto flood = [&](label head, label tail, const label mark)
+    {
+        while (head < tail)
+        {
+            const label r = queue_[head++];
+            for (label e = start[r]; e < start[r + 1]; ++e)
+            {
+                const label c = cols[e];
+                if (block_[c] == -1)
+                {
+                    block_[c] = mark;
+                    queue_[tail++] = c;
+                }
+            }
+        }
+        return tail;
+    };
+    label tail = flood(0, nQueue, 0);
+
+    nPinned_ = 0;
+    DynamicList<scalar>& vals = A_.vals();
+    for (label r0 = 0; r0 < nRows; ++r0)
+    {
+        if (block_[r0] != -1) continue;
+
+        // A floating block: collect it, pin its highest fluid row
+        const label mark = ++nPinned_;
+        block_[r0] = mark;
+        const label head = tail;
+        queue_[tail++] = r0;
+        tail = flood(head, tail, mark);
+
+        label top = -1;
+        for (label q = head; q < tail; ++q)
+        {
+            const label i = particleOf_[queue_[q]];
+            if
+            (
+                kind[i] == FLUID
+             && (top < 0 || x[i].z() > x[particleOf_[top]].z())
+            )
+            {
+                top = queue_[q];
+            }
+        }
+        if (top < 0) top = r0;
+
+        for (label e = start[top]; e < start[top + 1]; ++e)
+        {
+            if (cols[e] != top) vals[e] = 0;
+        }
+        b_[top] = 0;
+    }
 }
 
 

@@ -34,6 +34,12 @@ Description
     extrapolating after the solve) keeps this consistent within the step.
     Wall rows are scaled by 1/L0^2 to match the fluid rows.
 
+    A block of unknowns with no Dirichlet neighbour (liquid shut in by
+    walls, no free-surface particle: a pocket in a corner, a drop under the
+    ceiling) would make the matrix singular; it gets p = 0 at its highest
+    fluid particle (measured: the 3D dam break hit this at t = 0.326 s,
+    after the jet reached the ceiling, and GMRES and UMFPACK both failed).
+
 SourceFiles
     pressureEquation.C
 
@@ -81,6 +87,25 @@ class pressureEquation
         label nFluidRows_;
         label nWallRows_;
 
+        //- Work arrays of the floating-block search
+        DynamicList<label> block_;
+        DynamicList<label> queue_;
+
+        //- Blocks pinned at the last assembly
+        label nPinned_;
+
+
+    // Private Member Functions
+
+        //- Give every block of unknowns without a Dirichlet neighbour
+        //  p = 0 at its highest fluid particle
+        void pinFloatingBlocks
+        (
+            const vectorField& x,
+            const UList<label>& kind,
+            const neighbourList& nbr
+        );
+
 
 public:
 
@@ -90,7 +115,8 @@ public:
         :
             space_(space),
             nFluidRows_(0),
-            nWallRows_(0)
+            nWallRows_(0),
+            nPinned_(0)
         {}
 
 
@@ -128,6 +154,9 @@ public:
         label nRows() const { return A_.n(); }
         label nFluidRows() const { return nFluidRows_; }
         label nWallRows() const { return nWallRows_; }
+
+        //- Blocks without a free surface pinned at the last assembly
+        label nPinned() const { return nPinned_; }
 
         const cpmSparseMatrix& matrix() const { return A_; }
         const scalarField& source() const { return b_; }

@@ -424,6 +424,8 @@ Foam::cpm::cpmSolver::cpmSolver(Time& runTime)
             solutionDict_.subDict("solvers").subDict("p")
         )
     ),
+    pFallback_(),
+    nFallbackSolves_(0),
     cloud_(runTime, IOobject::READ_IF_PRESENT),
     nFluid_(0),
     nIsolated_(0),
@@ -441,6 +443,28 @@ Foam::cpm::cpmSolver::cpmSolver(Time& runTime)
         runTime.controlDict().getOrDefault<scalar>("maxDeltaT", GREAT)
     )
 {
+    {
+        // Entry 'fallback' of solvers.p: a solver sub-dictionary, or none;
+        // default the direct solver
+        const dictionary& pDict =
+            solutionDict_.subDict("solvers").subDict("p");
+        if (pDict.isDict("fallback"))
+        {
+            pFallback_ =
+                cpmLinearSolver::New("p", pDict.subDict("fallback"));
+        }
+        else
+        {
+            const word fb(pDict.getOrDefault<word>("fallback", "direct"));
+            if (fb != "none" && pSolver_->type() != fb)
+            {
+                dictionary d;
+                d.add("solver", fb);
+                pFallback_ = cpmLinearSolver::New("p", d);
+            }
+        }
+    }
+
     const scalar reByL0 = re_/space_.L0;
     if (reByL0 < 1.5 || reByL0 > 4)
     {
@@ -629,7 +653,12 @@ Foam::cpm::cpmSolver::cpmSolver(Time& runTime)
     ops_.writeInfo(Info);
     Info<< "    ";
     collision_.writeInfo(Info);
-    Info<< "    pressure: " << pSolver_->type() << " ("
+    Info<< "    pressure: " << pSolver_->type();
+    if (pFallback_.valid())
+    {
+        Info<< " (fallback " << pFallback_->type() << ")";
+    }
+    Info<< " ("
         << solutionDict_.subDict("solvers").subDict("p").getOrDefault<word>
            ("preconditioner", "ILU0")
         << "), wall particles implicit (generalised wall pressure)" << nl
@@ -749,8 +778,21 @@ bool Foam::cpm::cpmSolver::evolve()
     (
         x, kind, isFree_, nbr_, ops_, weight_, source_, rho0_, g, wallAcc_
     );
+    pOld_ = p;
     solverPerformance perf = ppe_.solve(pSolver_(), p);
     perf.print(Info.masterStream(0));
+
+    if (!perf.converged() && pFallback_.valid())
+    {
+        // A rare ill-conditioned system (violent impacts): solve it again
+        // from the same start with the fallback (direct) solver
+        Info<< "cpm: " << perf.solverName() << " did not converge; solving"
+            << " again with the fallback solver" << nl;
+        p = pOld_;
+        perf = ppe_.solve(pFallback_(), p);
+        perf.print(Info.masterStream(0));
+        ++nFallbackSolves_;
+    }
     timings_.pressure = lap(t0);
 
     if (!perf.converged())
@@ -792,7 +834,12 @@ bool Foam::cpm::cpmSolver::evolve()
         << ops_.count(taylorOperators::NONE) << " none"
         << " (+" << ops_.nSurfaceFirstOrder() << " surface linear)"
         << ", PPE rows " << ppe_.nFluidRows() << " fluid "
-        << ppe_.nWallRows() << " wall, collisions " << nCollided_ << nl
+        << ppe_.nWallRows() << " wall";
+    if (ppe_.nPinned())
+    {
+        Info<< " (" << ppe_.nPinned() << " shut-in blocks pinned)";
+    }
+    Info<< ", collisions " << nCollided_ << nl
         << "Timing [s]: neighbours " << timings_.neighbours
         << " operators " << timings_.operators
         << " freeSurface " << timings_.freeSurface

@@ -141,6 +141,13 @@ private:
 
         autoPtr<cpmLinearSolver> pSolver_;
 
+        //- Solver tried when pSolver_ does not converge (entry fallback
+        //  of solvers.p: default direct, none to switch it off)
+        autoPtr<cpmLinearSolver> pFallback_;
+
+        //- Number of solves that needed the fallback
+        label nFallbackSolves_;
+
         //- The particles (registered for output)
         cpmCloudFields cloud_;
 
@@ -150,6 +157,7 @@ private:
             vectorField Ustar_;
             vectorField wallAcc_;
             scalarField source_;
+            scalarField pOld_;
             pointField xWallNew_;
             vectorField UWallNew_;
             vectorField AWallNew_;
