@@ -21,6 +21,8 @@
 #     PNG    screenshot path
 #     --wall NWALL        also expect NWALL particles of kind 1 (wall)
 #     --tank-bounds ...   also expect this bounding box of the tank
+#     --margin M          particles may lie up to M outside the tank's box
+#                         (wall particles behind the inner faces)
 #                         (e.g. of a moved tank, from <TIME>/polyMesh/points)
 #     --no-inside         skip the particles-inside-the-tank check
 #------------------------------------------------------------------------------
@@ -61,6 +63,7 @@ opts = args[4:]
 expectWall = None
 tankBounds = None
 checkInside = True
+margin = 0.0
 while opts:
     o = opts.pop(0)
     if o == "--wall" and opts:
@@ -69,6 +72,8 @@ while opts:
         tankBounds = [float(opts.pop(0)) for _ in range(6)]
     elif o == "--no-inside":
         checkInside = False
+    elif o == "--margin" and opts:
+        margin = float(opts.pop(0))
     else:
         usage()
 
@@ -169,11 +174,12 @@ if kind is not None:
 cb = cloud.GetBounds()
 if checkInside and mb is not None:
     size = max(mb[1] - mb[0], mb[3] - mb[2], mb[5] - mb[4])
-    tol = 1e-6 * size
+    tol = 1e-6 * size + margin
     inside = (nParticles > 0 and cb[0] >= mb[0] - tol and cb[1] <= mb[1] + tol
               and cb[2] >= mb[2] - tol and cb[3] <= mb[3] + tol
               and cb[4] >= mb[4] - tol and cb[5] <= mb[5] + tol)
-    report(inside, tag + "particles lie inside the tank's bounding box",
+    report(inside, tag + "particles lie inside the tank's bounding box"
+           + ("" if margin == 0 else " grown by %g (wall layers)" % margin),
            "particles %s, tank %s"
            % (tuple(round(b, 6) for b in cb), tuple(round(b, 6) for b in mb)))
 
