@@ -118,7 +118,15 @@ fi
 if [ "${#need[@]}" -gt 0 ]
 then
     say "installing ${need[*]}"
-    DEBIAN_FRONTEND=noninteractive asRoot apt-get install -y -qq "${need[@]}"
+    aptLog="$(mktemp /tmp/cpmSetupApt.XXXXXX)"
+    if ! DEBIAN_FRONTEND=noninteractive asRoot apt-get install -y -qq "${need[@]}" \
+        > "$aptLog" 2>&1
+    then
+        say "installing ${need[*]} failed; the end of its log ($aptLog):"
+        tail -20 "$aptLog" 1>&2
+        exit 1
+    fi
+    rm -f "$aptLog"
 fi
 
 # 2. OpenFOAM source of exactly the installed version (headers + wmake)

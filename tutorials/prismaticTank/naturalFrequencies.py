@@ -55,8 +55,8 @@ import re
 import sys
 
 # The tutorial's tank (constant/tankProperties): chosen with --fit 6.618 8.364 at d/H = 0.5
-DEFAULT = dict(length=0.555, breadth=0.407, height=0.37, lowerHeight=0.06, lowerAngle=45.0,
-               upperHeight=0.12, upperAngle=45.0)
+DEFAULT = dict(length=0.5546, breadth=0.4018, height=0.4, lowerHeight=0.4 / 6, lowerAngle=45.0,
+               upperHeight=0.4 / 3, upperAngle=45.0)
 
 # Paper (Luo et al.), Sections 3 and 4.1: linear-theory values for the experiment's tank [rad/s]
 PAPER = {0.5: (6.618, 8.364), 0.3: (5.598, 7.471)}
