@@ -205,12 +205,16 @@ bool Foam::cpm::cpmSolver::checkState()
         fluidInTankFrame(t);
         const septernion T(motion_.transformation(t));
         vectorField& Ug = cloud_.U();
-        vectorField Urel(nFluid_);
+        vectorField& Urel = URelTank_;
+        pointField& xT = xTankReflected_;
+        Urel.resize(nFluid_);
+        xT.resize(nFluid_);
+        #pragma omp parallel for schedule(static)
         for (label i = 0; i < nFluid_; ++i)
         {
             Urel[i] = T.r().invTransform(Ug[i] - URigid_[i]);
+            xT[i] = xTank_[i];
         }
-        pointField xT(xTank_);
         nReflected_ = tank_->reflect(xT, Urel, nFluid_, deepest, depth);
         if (nReflected_)
         {

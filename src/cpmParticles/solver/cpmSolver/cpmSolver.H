@@ -165,6 +165,8 @@ private:
             vectorField URigid_;
             vectorField ARigid_;
             pointField xDummy_;
+            vectorField URelTank_;
+            pointField xTankReflected_;
 
         label nFluid_;
         label nIsolated_;
