@@ -167,7 +167,7 @@ void Foam::cpm::tankShapes::boxTank::generate
                     {
                         q[space_.normal] = fluidBox.centre()[space_.normal];
                     }
-                    if (fluidBox.contains(q))
+                    if (fluid.contains(q))
                     {
                         fluidPoints.append(p);
                     }

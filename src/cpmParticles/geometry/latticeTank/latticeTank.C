@@ -107,7 +107,7 @@ void Foam::cpm::tankShapes::latticeTank::generate
             {
                 q[space_.normal] = fluidBox.centre()[space_.normal];
             }
-            if (fluidBox.contains(q))
+            if (fluid.contains(q))
             {
                 kind[s] = 1;
             }

@@ -188,7 +188,7 @@ Foam::cpm::taylorOperators::taylorOperators
     minRcond_(1e-6),
     minLapDiag_(0),
     minLapDiagFactor_(0.1),
-    shift_(shiftType::minNeighbour),
+    shift_(shiftType::none),
     surfaceGradient_(surfaceGradientType::firstOrder),
     count_{0, 0, 0, 0},
     nSurfaceFirst_(0)
@@ -200,7 +200,7 @@ Foam::cpm::taylorOperators::taylorOperators
         (
             "gradientShift",
             *dPtr,
-            shiftType::minNeighbour
+            shiftType::none
         );
         surfaceGradient_ = surfaceGradientTypeNames.getOrDefault
         (

@@ -237,6 +237,23 @@ public:
             const UList<scalar>& f
         ) const;
 
+        //- Divergence of a vector field at particle i (the gradient
+        //  weights, no shift)
+        inline scalar divergence
+        (
+            const label i,
+            const neighbourList& nbr,
+            const UList<vector>& v
+        ) const
+        {
+            scalar d = 0;
+            for (label k = nbr.begin(i); k < nbr.end(i); ++k)
+            {
+                d += gradCoeff_[k] & (v[nbr[k]] - v[i]);
+            }
+            return d;
+        }
+
         //- Laplacian at particle i (zero without a Laplacian stencil)
         template<class Type>
         inline Type laplacian

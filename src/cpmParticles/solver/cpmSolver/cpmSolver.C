@@ -420,6 +420,9 @@ Foam::cpm::cpmSolver::cpmSolver(Time& runTime)
     ),
     ppe_(space_),
     collision_(space_, cpmDict_),
+    shifting_(space_, cpmDict_),
+    mixedSource_(false),
+    clampNegative_(cpmDict_.getOrDefault<bool>("clampNegativePressure", false)),
     pSolver_
     (
         cpmLinearSolver::New
@@ -435,6 +438,7 @@ Foam::cpm::cpmSolver::cpmSolver(Time& runTime)
     nIsolated_(0),
     nReflected_(0),
     nCollided_(0),
+    maxShift_(0),
     speedLimit_(GREAT),
     stepIndex_(0),
     adjustTimeStep_
@@ -466,6 +470,19 @@ Foam::cpm::cpmSolver::cpmSolver(Time& runTime)
                 d.add("solver", fb);
                 pFallback_ = cpmLinearSolver::New("p", d);
             }
+        }
+    }
+
+    {
+        const word src(cpmDict_.getOrDefault<word>("pressureSource", "density"));
+        if (src == "mixed") mixedSource_ = true;
+        else if (src == "density") mixedSource_ = false;
+        else
+        {
+            FatalIOErrorInFunction(cpmDict_)
+                << "Entry 'pressureSource' is '" << src
+                << "': expected density (Eq. 3) or mixed (Eq. 3 plus"
+                << " rho0/dt div v*)" << exit(FatalIOError);
         }
     }
 
@@ -657,6 +674,8 @@ Foam::cpm::cpmSolver::cpmSolver(Time& runTime)
     ops_.writeInfo(Info);
     Info<< "    ";
     collision_.writeInfo(Info);
+    Info<< "    ";
+    shifting_.writeInfo(Info);
     Info<< "    pressure: " << pSolver_->type();
     if (pFallback_.valid())
     {
@@ -665,7 +684,9 @@ Foam::cpm::cpmSolver::cpmSolver(Time& runTime)
     Info<< " ("
         << solutionDict_.subDict("solvers").subDict("p").getOrDefault<word>
            ("preconditioner", "ILU0")
-        << "), wall particles implicit (generalised wall pressure)" << nl
+        << "), source " << (mixedSource_ ? "mixed (Eq. 3 + rho0/dt div v*)"
+            : "density (Eq. 3)")
+        << ", wall particles implicit (generalised wall pressure)" << nl
         << "    time step: "
         << (adjustTimeStep_ ? "adjustable, maxCo " : "fixed")
         << (adjustTimeStep_ ? Foam::name(maxCo_) : word()) << nl
@@ -778,6 +799,16 @@ bool Foam::cpm::cpmSolver::evolve()
 
     // 5. Pressure Poisson equation
     pressureEquation::densitySource(cloud_.rho(), rho0_, dt, source_);
+    if (mixedSource_)
+    {
+        // Projection of the predicted velocity: rho0/dt div v*
+        const scalar rhoByDt = rho0_/dt;
+        #pragma omp parallel for schedule(static)
+        for (label i = 0; i < nFluid_; ++i)
+        {
+            source_[i] += rhoByDt*ops_.divergence(i, nbr_, U);
+        }
+    }
     ppe_.assemble
     (
         x, kind, isFree_, nbr_, ops_, weight_, source_, rho0_, g, wallAcc_
@@ -796,6 +827,16 @@ bool Foam::cpm::cpmSolver::evolve()
         perf = ppe_.solve(pFallback_(), p);
         perf.print(Info.masterStream(0));
         ++nFallbackSolves_;
+    }
+    if (clampNegative_)
+    {
+        // Liquid does not carry tension: negative pressure of fluid
+        // particles is cut at zero before the gradient (MPS practice)
+        #pragma omp parallel for schedule(static)
+        for (label i = 0; i < nFluid_; ++i)
+        {
+            if (p[i] < 0) p[i] = 0;
+        }
     }
     timings_.pressure = lap(t0);
 
@@ -822,6 +863,12 @@ bool Foam::cpm::cpmSolver::evolve()
     }
     // 7. Collision of pairs that came too close
     nCollided_ = collision_.apply(x, U, kind, nbr_, nFluid_, dt);
+
+    // 8. Shifting against disorder
+    maxShift_ = shifting_.apply
+    (
+        x, kind, isFree_, nbr_, nFluid_, maxFluidSpeed(), dt
+    );
     timings_.update = tUpdate + lap(t0);
 
     label nFree = 0;
@@ -843,7 +890,8 @@ bool Foam::cpm::cpmSolver::evolve()
     {
         Info<< " (" << ppe_.nPinned() << " shut-in blocks pinned)";
     }
-    Info<< ", collisions " << nCollided_ << nl
+    Info<< ", collisions " << nCollided_
+        << ", max shift " << maxShift_/space_.L0 << " L0" << nl
         << "Timing [s]: neighbours " << timings_.neighbours
         << " operators " << timings_.operators
         << " freeSurface " << timings_.freeSurface

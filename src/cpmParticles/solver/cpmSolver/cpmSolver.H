@@ -20,6 +20,7 @@ Description
       5. pressure Poisson equation (Eq. 3) with wall particles implicit
       6. corrector: v = v* - dt/rho0 grad p, x = x* - dt^2/rho0 grad p
       7. collision of pairs closer than L0/2 (particleCollision; optional)
+      8. particle shifting against disorder (particleShifting; optional)
 
     Numerical trouble (non-finite values, a fluid particle outside the
     tank, a runaway particle, a pressure solve that does not converge) is
@@ -56,6 +57,7 @@ SourceFiles
 #include "freeSurfaceModel.H"
 #include "pressureEquation.H"
 #include "particleCollision.H"
+#include "particleShifting.H"
 #include "cpmLinearSolver.H"
 #include "tankShape.H"
 #include "fluidRegion.H"
@@ -139,6 +141,14 @@ private:
 
         particleCollision collision_;
 
+        particleShifting shifting_;
+
+        //- Pressure source: Eq. (3) alone, or plus rho0/dt div v*
+        bool mixedSource_;
+
+        //- Cut negative fluid pressure at zero after the solve
+        bool clampNegative_;
+
         autoPtr<cpmLinearSolver> pSolver_;
 
         //- Solver tried when pSolver_ does not converge (entry fallback
@@ -176,6 +186,9 @@ private:
 
         //- Fluid particles whose velocity the collision model changed
         label nCollided_;
+
+        //- Largest particle shift of the last step [m]
+        scalar maxShift_;
 
         //- Fluid speed taken as a blow-up [m/s] (entry speedLimit)
         scalar speedLimit_;

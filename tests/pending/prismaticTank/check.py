@@ -1,0 +1,135 @@
+"""Checks of the prismaticTank case test (tests/cases/prismaticTank/run).
+
+Usage: check.py <caseDir> <dominant> [wallSeconds]
+    dominant: E1 (excitation at omega_L0: length-dominant wave) or E2 (at omega_B0: breadth-dominant)
+
+From the function objects of tutorials/prismaticTank (written every time step):
+  - postProcessing/liquid/0/liquidState.dat: the run reached endTime (>= 12 s), no NaN in any column,
+    nOutside = 0 (no fluid particle outside the tank) in every row, nFluid constant;
+  - postProcessing/waveGauges/0/height.dat: E1 (middle of the left wall) and E2 (middle of the front
+    wall); amplitude = max - min of the elevation over the last 3 excitation periods (omega from
+    constant/dynamicMeshDict). The dominant gauge's amplitude must be at least 5 times the other's
+    (paper Section 3, Fig. 7a/7b: planar length- or breadth-dominant waves).
+The solver itself stops with a non-zero exit on NaN or a fluid particle outside the tank; the run
+script fails on that before this check. Prints the amplitudes, particle counts and time per step,
+and (information only) the components of E1 and E2 at the excitation frequency.
+"""
+import math
+import os
+import re
+import sys
+
+import cpmCase as cc
+
+MIN_END = 12.0
+RATIO = 5.0
+N_PERIODS = 3
+
+
+def readColumns(path):
+    """(column names from the last '#' line with tabs, rows of floats; 'nan' parsed as NaN)."""
+    names, rows = [], []
+    for line in open(path):
+        if line.startswith("#"):
+            body = line[1:].strip()
+            if "\t" in line:
+                names = [re.sub(r"\s*\[.*\]$", "", c.strip()) for c in line[1:].split("\t") if c.strip()]
+            elif body.startswith("Time"):
+                names = body.split()
+            continue
+        parts = line.split()
+        if parts:
+            rows.append([float(v) for v in parts])
+    return names, rows
+
+
+def harmonic(t, y, w):
+    """Amplitude of the component at angular frequency w of y(t): least-squares fit of a + b cos + c sin."""
+    n = len(t)
+    cs = [math.cos(w * ti) for ti in t]
+    sn = [math.sin(w * ti) for ti in t]
+    basis = ([1.0] * n, cs, sn)
+    A = [[sum(p * q for p, q in zip(bi, bj)) for bj in basis] for bi in basis]
+    r = [sum(p * q for p, q in zip(bi, y)) for bi in basis]
+    # 3x3 solve by Gauss elimination
+    for i in range(3):
+        for j in range(i + 1, 3):
+            f = A[j][i] / A[i][i]
+            A[j] = [a - f * b for a, b in zip(A[j], A[i])]
+            r[j] -= f * r[i]
+    x = [0.0] * 3
+    for i in (2, 1, 0):
+        x[i] = (r[i] - sum(A[i][k] * x[k] for k in range(i + 1, 3))) / A[i][i]
+    return math.hypot(x[1], x[2])
+
+
+def main():
+    case, dominant = sys.argv[1], sys.argv[2]
+    wall = float(sys.argv[3]) if len(sys.argv) > 3 else float("nan")
+    ok = True
+
+    omega = cc.dictScalar(os.path.join(case, "constant", "dynamicMeshDict"),
+                          "rampedOscillatingLinearMotionCoeffs/omega")
+    L0 = cc.dictScalar(os.path.join(case, "constant", "cpmProperties"), "spacing")
+
+    names, rows = readColumns(os.path.join(case, "postProcessing", "liquid", "0", "liquidState.dat"))
+    iOut, iN = names.index("nOutside"), names.index("nFluid")
+    tEnd = rows[-1][0] if rows else float("nan")
+    nanRows = sum(1 for r in rows if any(math.isnan(v) for v in r))
+    maxOut = max(r[iOut] for r in rows) if rows else float("nan")
+    nFluid = sorted(set(int(r[iN]) for r in rows))
+    ok &= cc.check(tEnd >= MIN_END - 1e-9, "prismaticTank omega %g: run reached %g s" % (omega, MIN_END),
+                   "last step at t = %.4f s, %d steps" % (tEnd, len(rows)))
+    ok &= cc.check(nanRows == 0, "prismaticTank omega %g: no NaN in liquidState" % omega,
+                   "%d rows with NaN of %d" % (nanRows, len(rows)))
+    ok &= cc.check(maxOut == 0 and len(nFluid) == 1,
+                   "prismaticTank omega %g: no fluid particle outside the tank, none lost" % omega,
+                   "max nOutside %g, nFluid %s" % (maxOut, nFluid))
+
+    gNames, gRows = readColumns(os.path.join(case, "postProcessing", "waveGauges", "0", "height.dat"))
+    t = [r[0] for r in gRows]
+    period = 2 * math.pi / omega
+    t0 = t[-1] - N_PERIODS * period
+    win = [r for r in gRows if r[0] >= t0]
+    amp = {}
+    for k, name in ((1, "E1"), (2, "E2")):
+        vals = [r[k] for r in win]
+        if any(math.isnan(v) for v in vals):
+            amp[name] = float("nan")
+        else:
+            amp[name] = max(vals) - min(vals)
+    tw = [r[0] for r in win]
+    harm = {name: harmonic(tw, [r[k] for r in win], omega) for k, name in ((1, "E1"), (2, "E2"))}
+    other = "E2" if dominant == "E1" else "E1"
+    ratio = amp[dominant] / amp[other] if amp[other] > 0 else float("inf")
+
+    # Time per step and particle counts from the log
+    logFile = os.path.join(case, "log.cpmSloshFoam")
+    nWall, clock = None, None
+    if os.path.isfile(logFile):
+        for line in open(logFile):
+            m = re.match(r"\s*particles: (\d+) fluid, (\d+) wall", line)
+            if m:
+                nWall = int(m.group(2))
+            m = re.match(r"ExecutionTime = (\S+) s\s+ClockTime = (\S+) s", line)
+            if m:
+                clock = float(m.group(2))
+    nSteps = len(rows)
+    print("info: omega %g rad/s, L0 %g m, %s fluid + %s wall particles, %d steps to t = %.3f s,"
+          " wall time %.0f s (%.3f s/step; solver ClockTime %s s)"
+          % (omega, L0, nFluid[0] if nFluid else "?", nWall, nSteps, tEnd, wall,
+             wall / nSteps if nSteps else float("nan"), clock))
+    print("info: amplitudes (max - min over the last %d periods, t = %.3f..%.3f s): E1 %.4f m, E2 %.4f m"
+          % (N_PERIODS, t0, t[-1], amp["E1"], amp["E2"]))
+    print("info: for comparison, the component at the excitation frequency (2 x its amplitude, the"
+          " max - min of a pure sine): E1 %.4f m, E2 %.4f m, ratio %s/%s %.2f"
+          % (2 * harm["E1"], 2 * harm["E2"], dominant, other,
+             harm[dominant] / harm[other] if harm[other] > 0 else float("inf")))
+    ok &= cc.check(ratio >= RATIO,
+                   "prismaticTank omega %g: %s amplitude >= %g x %s amplitude" % (omega, dominant, RATIO, other),
+                   "E1 %.4f m, E2 %.4f m, ratio %s/%s = %.2f" % (amp["E1"], amp["E2"], dominant, other, ratio))
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
