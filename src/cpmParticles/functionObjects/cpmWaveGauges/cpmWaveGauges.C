@@ -156,6 +156,21 @@ Foam::scalar Foam::functionObjects::cpmWaveGauges::elevation
     //    depending on round-off in len)
     const label nSamples = label(std::ceil(4*len/info_.L0() - 1e-6));
     const scalar ds = len/nSamples;
+
+    if (integral_)
+    {
+        // Liquid column height, as OpenFOAM's interfaceHeight: the
+        // integral of alpha along the line (trapezoidal, samples L0/4
+        // apart); spray above the surface adds only its own small alpha
+        scalar h = 0;
+        for (label k = 0; k <= nSamples; ++k)
+        {
+            const scalar a = min(max(alphaAt(k*ds) + 0.5, scalar(0)), scalar(1));
+            h += ((k == 0 || k == nSamples) ? 0.5 : 1.0)*a*ds;
+        }
+        return h;
+    }
+
     scalar sHi = len;
     scalar fHi = alphaAt(sHi);
     if (fHi >= 0)
@@ -310,6 +325,7 @@ Foam::functionObjects::cpmWaveGauges::cpmWaveGauges
     names_(),
     fixedToTank_(true),
     relative_(false),
+    integral_(true),
     h0_(),
     measureH0_(false),
     s_(),
@@ -375,6 +391,16 @@ bool Foam::functionObjects::cpmWaveGauges::read(const dictionary& dict)
 
     fixedToTank_ = dict.getOrDefault<bool>("fixedToTank", true);
     relative_ = dict.getOrDefault<bool>("relative", false);
+
+    const word method(dict.getOrDefault<word>("method", "integral"));
+    if (method == "integral") integral_ = true;
+    else if (method == "crossing") integral_ = false;
+    else
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'method' is '" << method
+            << "': expected integral or crossing" << exit(FatalIOError);
+    }
 
     return true;
 }

@@ -28,8 +28,13 @@ Description
     alpha = 1/2:
       1. the fluid and wall particles within r_e of the line are gathered
          once per gauge and step;
-      2. alpha is sampled on the line every L0/4 from its end down to its
-         start; h is the first (highest) crossing of 1/2, solved for
+      2. method integral (default, as OpenFOAM's interfaceHeight): h is the
+         integral of alpha along the line (samples every L0/4), so that
+         spray and droplets above the surface add only their own small
+         liquid fraction (the highest-crossing reading of the prismatic
+         tank's gauges was spiky: jumps of about a spacing);
+         method crossing: alpha is sampled every L0/4 from the line's end
+         down; h is the first (highest) crossing of 1/2, solved for
          within the two samples around it;
       3. h = 0 if alpha stays below 1/2 (dry gauge), h = line length if it
          is above 1/2 at the end (submerged gauge).
@@ -138,6 +143,10 @@ class cpmWaveGauges
         bool fixedToTank_;
 
         bool relative_;
+
+        //- Level as the integral of alpha along the line (interfaceHeight
+        //  style, default) instead of the highest crossing of 1/2
+        bool integral_;
 
         //- Still level per gauge (height above the start)
         scalarField h0_;
