@@ -30,6 +30,18 @@ Foam::scalar Foam::cpm::cpmSolver::readPositive
 }
 
 
+Foam::scalar Foam::cpm::cpmSolver::readSpace
+(
+    const dictionary& dict,
+    spaceInfo& space
+)
+{
+    space.read(dict);
+    space.L0 = readPositive(dict, "spacing");
+    return space.L0*dict.getOrDefault<scalar>("influenceRadius", 2.1);
+}
+
+
 Foam::scalar Foam::cpm::cpmSolver::lap
 (
     std::chrono::steady_clock::time_point& t0
@@ -395,21 +407,13 @@ Foam::cpm::cpmSolver::cpmSolver(Time& runTime)
     space_(),
     rho0_(0),
     nu_(0),
-    re_(0),
+    re_(readSpace(cpmDict_, space_)),
     nWallLayers_(0),
     tank_(),
     fluid_(),
     motion_(tankMotion::New(runTime)),
     x0Wall_(),
-    weight_
-    (
-        (space_.read(cpmDict_),
-         space_.L0 = readPositive(cpmDict_, "spacing"),
-         re_ = space_.L0
-            *cpmDict_.getOrDefault<scalar>("influenceRadius", 2.1)),
-        space_.nDims,
-        cpmDict_
-    ),
+    weight_(re_, space_.nDims, cpmDict_),
     mass_(0),
     search_(space_),
     nbr_(),

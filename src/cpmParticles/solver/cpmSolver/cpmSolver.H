@@ -208,6 +208,11 @@ private:
         //- Read and check a positive scalar
         static scalar readPositive(const dictionary& dict, const word& key);
 
+        //- The space (dimension, plane, L0) and the influence radius [m]
+        //  from cpmProperties; returns r_e (the members that follow
+        //  space_ in the class need both at construction)
+        static scalar readSpace(const dictionary& dict, spaceInfo& space);
+
         //- Create the particles from the tank and fluid region
         void generateParticles();
 
