@@ -325,7 +325,7 @@ Foam::functionObjects::cpmWaveGauges::cpmWaveGauges
     names_(),
     fixedToTank_(true),
     relative_(false),
-    integral_(true),
+    integral_(false),
     h0_(),
     measureH0_(false),
     s_(),
@@ -392,7 +392,7 @@ bool Foam::functionObjects::cpmWaveGauges::read(const dictionary& dict)
     fixedToTank_ = dict.getOrDefault<bool>("fixedToTank", true);
     relative_ = dict.getOrDefault<bool>("relative", false);
 
-    const word method(dict.getOrDefault<word>("method", "integral"));
+    const word method(dict.getOrDefault<word>("method", "crossing"));
     if (method == "integral") integral_ = true;
     else if (method == "crossing") integral_ = false;
     else

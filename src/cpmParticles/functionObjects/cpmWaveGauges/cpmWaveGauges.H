@@ -28,14 +28,16 @@ Description
     alpha = 1/2:
       1. the fluid and wall particles within r_e of the line are gathered
          once per gauge and step;
-      2. method integral (default, as OpenFOAM's interfaceHeight): h is the
-         integral of alpha along the line (samples every L0/4), so that
-         spray and droplets above the surface add only their own small
-         liquid fraction (the highest-crossing reading of the prismatic
-         tank's gauges was spiky: jumps of about a spacing);
-         method crossing: alpha is sampled every L0/4 from the line's end
-         down; h is the first (highest) crossing of 1/2, solved for
-         within the two samples around it;
+      2. method crossing (default): alpha is sampled every L0/4 from the
+         line's end down; h is the first (highest) crossing of 1/2, solved
+         for within the two samples around it;
+         method integral (as OpenFOAM's interfaceHeight): h is the
+         integral of alpha along the line, so that spray above the surface
+         adds only its own small liquid fraction. Measured: it reads
+         smoother peaks in the prismatic tank (E1/E2 2.5 instead of 1.8)
+         but is further from linear theory at a wall gauge 1 L0 from the
+         wall in 2D forced sway (57 % instead of 22 % in the first period),
+         and reads a flat lattice surface 0.13 L0 low instead of 0.01 L0;
       3. h = 0 if alpha stays below 1/2 (dry gauge), h = line length if it
          is above 1/2 at the end (submerged gauge).
     alpha accounts for the wall particles, so a gauge next to or on a wall
@@ -145,7 +147,7 @@ class cpmWaveGauges
         bool relative_;
 
         //- Level as the integral of alpha along the line (interfaceHeight
-        //  style, default) instead of the highest crossing of 1/2
+        //  style) instead of the highest crossing of 1/2 (default)
         bool integral_;
 
         //- Still level per gauge (height above the start)
