@@ -145,9 +145,8 @@ void Foam::cpm::tankShapes::boxTank::generate
             << " at the max walls" << nl << endl;
     }
 
-    const scalar tol = 1e-9*L0;
-    boundBox fluidBox(fluid.box());
-    fluidBox.inflate(tol/max(mag(fluidBox.span()), VSMALL));
+    // 2D: the fluid region is tested in its own mid-plane
+    const scalar zNormal = fluid.box().centre()[space_.normal];
 
     forAll(coord[2], k)
     {
@@ -165,7 +164,7 @@ void Foam::cpm::tankShapes::boxTank::generate
                     point q(p);
                     if (space_.twoD())
                     {
-                        q[space_.normal] = fluidBox.centre()[space_.normal];
+                        q[space_.normal] = zNormal;
                     }
                     if (fluid.contains(q))
                     {

@@ -77,8 +77,8 @@ void Foam::cpm::tankShapes::latticeTank::generate
         n[d] = label(std::ceil(bb.span()[d]/L0)) + 2*m;
     }
 
-    boundBox fluidBox(fluid.box());
-    fluidBox.inflate(1e-9*L0/max(mag(fluidBox.span()), VSMALL));
+    // 2D: the fluid region is tested in its own mid-plane
+    const scalar zNormal = fluid.box().centre()[space_.normal];
 
     const label nSites = n[0]*n[1]*n[2];
     List<char> kind(nSites, char(0));
@@ -105,7 +105,7 @@ void Foam::cpm::tankShapes::latticeTank::generate
             point q(p);
             if (space_.twoD())
             {
-                q[space_.normal] = fluidBox.centre()[space_.normal];
+                q[space_.normal] = zNormal;
             }
             if (fluid.contains(q))
             {

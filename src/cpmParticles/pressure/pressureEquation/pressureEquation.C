@@ -116,31 +116,30 @@ void Foam::cpm::pressureEquation::assemble
         }
         else
         {
-            scalar sumW = 0;
-            for (label k = nbr.begin(i); k < nbr.end(i); ++k)
-            {
-                const label j = nbr[k];
-                if (kind[j] == FLUID)
-                {
-                    sumW += weight(mag(x[j] - x[i]));
-                }
-            }
-            const scalar s = invL02/sumW;
+            // One pass: raw weights into the row, scaled by 1/sum W after
             const vector ga(g - wallAcc[i]);
+            scalar sumW = 0;
             scalar rhs = 0;
+            const label first = e;
             for (label k = nbr.begin(i); k < nbr.end(i); ++k)
             {
                 const label j = nbr[k];
                 if (kind[j] != FLUID) continue;
                 const scalar W = weight(mag(x[j] - x[i]));
+                sumW += W;
                 rhs += W*(ga & (x[i] - x[j]));
                 const label rj = rowOf_[j];
                 if (rj >= 0)
                 {
                     cols[e] = rj;
-                    vals[e] = -W*s;
+                    vals[e] = -W;
                     ++e;
                 }
+            }
+            const scalar s = invL02/sumW;
+            for (label q = first; q < e; ++q)
+            {
+                vals[q] *= s;
             }
             vals[diagE] = invL02;
             b_[r] = rho0*rhs*s;

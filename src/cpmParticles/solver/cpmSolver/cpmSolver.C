@@ -248,7 +248,6 @@ bool Foam::cpm::cpmSolver::checkState()
         (
             cloud_.positions(), cloud_.U(), nFluid_, deepest, depth
         );
-        fluidInTankFrame(runTime_.value());
     }
     if (depth > 0.5*space_.L0)
     {
@@ -261,11 +260,12 @@ bool Foam::cpm::cpmSolver::checkState()
         return false;
     }
 
+    const vectorField& xT = motion_.moving() ? xTank_ : x;
     label out = -1;
     #pragma omp parallel for schedule(static) reduction(max:out)
     for (label i = 0; i < nFluid_; ++i)
     {
-        if (!tank_->inside(xTank_[i]))
+        if (!tank_->inside(xT[i]))
         {
             out = max(out, i);
         }
@@ -323,17 +323,14 @@ void Foam::cpm::cpmSolver::moveWalls(const scalar t)
 void Foam::cpm::cpmSolver::fluidInTankFrame(const scalar t)
 {
     const vectorField& x = cloud_.positions();
-    xTank_.setSize(nFluid_);
 
     if (!motion_.moving())
     {
-        for (label i = 0; i < nFluid_; ++i)
-        {
-            xTank_[i] = x[i];
-        }
+        // At rest the tank frame is the global one: checks use x itself
         return;
     }
 
+    xTank_.setSize(nFluid_);
     const septernion T(motion_.transformation(t));
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < nFluid_; ++i)

@@ -233,8 +233,9 @@ private:
         //  acceleration for the wall pressure condition)
         void moveWalls(const scalar t);
 
-        //- Fluid positions in the tank frame into xTank_ (and, moving, the
-        //  rigid-body velocity of the tank at them into URigid_)
+        //- Moving tank: fluid positions in the tank frame into xTank_ and
+        //  the rigid-body velocity of the tank at them into URigid_ (at
+        //  rest the tank frame is the global one and nothing is done)
         void fluidInTankFrame(const scalar t);
 
         //- Elapsed seconds since t0, and reset t0
