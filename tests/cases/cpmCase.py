@@ -23,6 +23,8 @@ Functions
     foamDict(file, entry, *args)    run foamDictionary -entry <entry> <args> <file>
     neighbourCounts(pts, r, sel)    per point, how many points of the selection lie within r (grid hash)
     logTimes(logFile)               the values of the "Time = " lines of a solver log
+    rewriteCloudForTime0(dir, f)    a cloud folder copied from another time made the state at time 0,
+                                    U replaced by f(U, kind) per particle
     check(ok, what, figures)        print 'PASS: what (figures)' or 'FAIL: ...', return ok
 """
 
@@ -110,6 +112,27 @@ def readList(path):
     if len(values) != n:
         raise ValueError("%s: list size %d but %d entries read" % (path, n, len(values)))
     return hdr, values
+
+
+def rewriteCloudForTime0(cloudPath, newU):
+    """Make the cloud folder cloudPath (copied from another time's lagrangian/<cloud>) the state at
+    time 0: every file's header location names time 0, and U is rewritten in ascii with
+    U_i = newU(U_i, kind_i)."""
+    _, kinds = readList(os.path.join(cloudPath, "kind"))
+    _, Us = readList(os.path.join(cloudPath, "U"))
+    if len(kinds) != len(Us):
+        raise ValueError("%s: %d kinds but %d velocities" % (cloudPath, len(kinds), len(Us)))
+    for name in sorted(os.listdir(cloudPath)):
+        path = os.path.join(cloudPath, name)
+        with open(path, "r", errors="replace") as f:
+            text = f.read()
+        text = re.sub(r'(location\s+")[^"/]*(/lagrangian)', r"\g<1>0\g<2>", text, count=1)
+        if name == "U":
+            head = text[:re.search(r"\n\s*\d+\s*\(", text).start()]
+            rows = ["(%.17g %.17g %.17g)" % tuple(newU(u, k)) for u, k in zip(Us, kinds)]
+            text = head + "\n%d\n(\n%s\n)\n" % (len(rows), "\n".join(rows))
+        with open(path, "w") as f:
+            f.write(text)
 
 
 def cloudDir(case, timeName, cloud=CLOUD):

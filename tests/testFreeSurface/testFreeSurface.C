@@ -11,8 +11,9 @@ Description
     Checks of the free-surface models (spoke, numberDensity) on lattice
     particle sets whose surface is known: 3D block and sphere, 2D square and
     disc, a block standing on wall particles, jittered blocks; for
-    L0 = 1 and L0 = 0.01 (with an offset origin). Also the selector and
-    entry validation errors.
+    L0 = 1 and L0 = 0.01 (with an offset origin); the contact line at a
+    dry side wall (spoke wallCover solid against spheres, tank at rest and
+    moved). Also the selector and entry validation errors.
 
     "Outer layer" = fluid particles with at least one empty lattice site
     (neither fluid nor wall) among their 2*nDims face neighbours. "depth" =
@@ -27,6 +28,8 @@ Description
 #include "spoke.H"
 #include "numberDensity.H"
 #include "cellLinkedList.H"
+#include "tankShape.H"
+#include "tankSolid.H"
 #include "IOstreams.H"
 #include "OStringStream.H"
 
@@ -511,6 +514,116 @@ static void shapeChecks
 }
 
 
+
+// * * * * * * * * * * * * * * * Contact line  * * * * * * * * * * * * * * * //
+
+// 2D liquid block against a side wall that rises above the liquid (the dry
+// wall of a tank), in a box tank whose faces are half a spacing from the
+// outer particle layers. The fluid particle at the contact line, pressed
+// against the wall, must stay on the free surface with wallCover solid;
+// the wall particles' spheres (the paper's rule) hide it. Particles
+// against the wall below the surface are interior either way. Checked in
+// the tank frame and with the tank (and every particle) moved.
+static void contactLineChecks()
+{
+    const scalar L0 = 0.01;
+    const spaceInfo sp(make2D(L0));
+    const label N = 10, H = 8;
+
+    dictionary tankDict;
+    tankDict.add("type", "box");
+    tankDict.add("min", vector(-0.5*L0, 0, -0.5*L0));
+    tankDict.add("max", vector((N + 5)*L0, 0, (H + 6)*L0));
+    autoPtr<tankShape> tank(tankShape::New(tankDict, sp));
+
+    for (const scalar push : {0.0, 0.3, 0.45})
+    for (const bool moved : {false, true})
+    {
+        // Fluid a in [0, N), c in [0, H); walls: 2 layers left of it up to
+        // 5 L0 above the liquid, 2 layers under it
+        DynamicList<vector> x;
+        DynamicList<label> kind;
+        label contact = -1;
+        DynamicList<label> besideWall;
+        for (label a = -2; a < N + 2; ++a)
+        for (label c = -2; c < H + 5; ++c)
+        {
+            const bool fluid = a >= 0 && a < N && c >= 0 && c < H;
+            const bool wall = (a < 0 && c >= -2) || (c < 0 && a < N + 2);
+            if (!fluid && !wall) continue;
+            vector p(a*L0, 0.3, c*L0);
+            if (fluid && a == 0 && c == H - 1)
+            {
+                p.x() -= push*L0;
+                contact = x.size();
+            }
+            else if (fluid && a == 0)
+            {
+                besideWall.append(x.size());
+            }
+            x.append(p);
+            kind.append(fluid ? FLUID : WALL);
+        }
+        vectorField xs(x);
+        tankSolid walls(tank());
+        if (moved)
+        {
+            // Tank translated by d: tank-frame points go to x + d
+            const vector d(0.137, 0, -0.021);
+            walls.setPose(septernion(-d));
+            xs += d;
+        }
+
+        cellLinkedList cll(sp);
+        neighbourList nbr;
+        cll.build(xs, 2.1*L0, nbr);
+
+        boolList solidFree, sphereFree, noWallsFree;
+        dictionary sph;
+        sph.add("wallCover", "spheres");
+        auto mSolid = select("spoke", sp);
+        auto mSpheres = select("spoke", sp, sph);
+        mSolid->detect(xs, kind, nbr, solidFree, &walls);
+        mSpheres->detect(xs, kind, nbr, sphereFree, &walls);
+        mSolid->detect(xs, kind, nbr, noWallsFree);
+
+        label nBesideFlagged = 0;
+        for (const label i : besideWall)
+        {
+            if (solidFree[i]) ++nBesideFlagged;
+        }
+        label nWallFlagged = 0;
+        forAll(xs, i)
+        {
+            if (kind[i] == WALL && solidFree[i]) ++nWallFlagged;
+        }
+        label nDiff = 0;
+        forAll(xs, i)
+        {
+            if (i != contact && solidFree[i] != sphereFree[i]) ++nDiff;
+        }
+
+        char what[160], buf[320];
+        std::snprintf(what, sizeof(what),
+            "spoke wallCover solid: 2D contact line pressed %.2f L0 towards"
+            " the wall%s", push, moved ? ", tank moved" : "");
+        std::snprintf(buf, sizeof(buf),
+            "contact particle free: solid %d, spheres %d, no walls given %d;"
+            " particles against the wall below it flagged %d/%d; wall"
+            " particles flagged %d; other particles that differ from"
+            " spheres %d", int(solidFree[contact]),
+            int(sphereFree[contact]), int(noWallsFree[contact]),
+            nBesideFlagged, besideWall.size(), nWallFlagged, nDiff);
+        report
+        (
+            solidFree[contact] && nBesideFlagged == 0 && nWallFlagged == 0
+         && nDiff == 0 && noWallsFree[contact] == sphereFree[contact]
+         && (push < 0.4 || !sphereFree[contact]),
+            what, buf
+        );
+    }
+}
+
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 int main()
@@ -591,6 +704,8 @@ int main()
     shapeChecks("spoke", 0.01, origin1, true);
     shapeChecks("numberDensity", 1, origin0, false);
 
+    contactLineChecks();
+
     // Errors
     {
         const spaceInfo sp(make3D(1));
@@ -646,6 +761,23 @@ int main()
                 std::string("spoke ") + b[0] + " = " + b[1]
               + ": FatalIOError naming it", "message: " + msg);
         }
+
+        msg.clear();
+        try
+        {
+            dictionary d;
+            d.add("wallCover", "sometimes");
+            select("spoke", sp, d);
+        }
+        catch (const Foam::IOerror& e)
+        {
+            msg = e.message();
+        }
+        report(msg.find("'wallCover'") != std::string::npos
+            && msg.find("solid") != std::string::npos
+            && msg.find("spheres") != std::string::npos,
+            "spoke wallCover sometimes: FatalIOError naming it and the"
+            " valid choices", "message: " + msg);
 
         msg.clear();
         try

@@ -8,8 +8,12 @@ From the function objects of tutorials/prismaticTank (written every time step):
     nOutside = 0 (no fluid particle outside the tank) in every row, nFluid constant;
   - postProcessing/waveGauges/0/height.dat: E1 (middle of the left wall) and E2 (middle of the front
     wall). Amplitude of each = the amplitude of its component at the excitation frequency omega (from
-    constant/dynamicMeshDict), a least-squares fit of a + b cos(omega t) + c sin(omega t) over the last
-    3 excitation periods, i.e. the response amplitude of forced-oscillation analysis. The dominant
+    constant/dynamicMeshDict), a least-squares fit of a + b cos(omega t) + c sin(omega t) over the
+    steady forcing after the ramp (t >= rampTime, 10 s, to the end; at least 2 excitation periods),
+    i.e. the response amplitude of forced-oscillation analysis. Why not the last 3 periods (as up to
+    2026-12): at omega_B0 they reach back to 9.75 s, into the ramp, where a corner jet of the breaking
+    breadth wave ran up the left wall to the ceiling at E1 (the gauge read 0.4 m, submerged, at
+    9.72 s); that splash alone took E1's component from 0.006 to 0.026 m. The dominant
     gauge's amplitude must be at least 5 times the other's (paper Section 3, Fig. 7a/7b: planar length-
     or breadth-dominant waves).
     Why the component at omega and not max - min: each gauge sits in the middle of its wall, on the
@@ -89,8 +93,18 @@ def main():
     gNames, gRows = readColumns(os.path.join(case, "postProcessing", "waveGauges", "0", "height.dat"))
     t = [r[0] for r in gRows]
     period = 2 * math.pi / omega
-    t0 = t[-1] - N_PERIODS * period
+    rampTime = cc.dictScalar(os.path.join(case, "constant", "dynamicMeshDict"),
+                             "rampedOscillatingLinearMotionCoeffs/rampTime")
+    t0 = rampTime
+    ok &= cc.check(t[-1] - t0 >= 2 * period - 1e-9 if t else False,
+                   "prismaticTank omega %g: at least 2 excitation periods after the ramp" % omega,
+                   "t = %.3f..%.3f s after rampTime %g s: %.2f periods"
+                   % (t0, t[-1] if t else float("nan"), rampTime, (t[-1] - t0) / period if t else 0))
     win = [r for r in gRows if r[0] >= t0]
+    t3 = t[-1] - N_PERIODS * period
+    win3 = [r for r in gRows if r[0] >= t3]
+    harm3 = {name: harmonic([r[0] for r in win3], [r[k] for r in win3], omega)
+             for k, name in ((1, "E1"), (2, "E2"))}
     amp = {}
     for k, name in ((1, "E1"), (2, "E2")):
         vals = [r[k] for r in win]
@@ -121,8 +135,12 @@ def main():
           " wall time %.0f s (%.3f s/step; solver ClockTime %s s)"
           % (omega, L0, nFluid[0] if nFluid else "?", nWall, nSteps, tEnd, wall,
              wall / nSteps if nSteps else float("nan"), clock))
-    print("info: max - min over the last %d periods (t = %.3f..%.3f s): E1 %.4f m, E2 %.4f m, ratio %s/%s %.2f"
-          % (N_PERIODS, t0, t[-1], amp["E1"], amp["E2"], dominant, other, ratioPP))
+    print("info: max - min after the ramp (t = %.3f..%.3f s): E1 %.4f m, E2 %.4f m, ratio %s/%s %.2f"
+          % (t0, t[-1], amp["E1"], amp["E2"], dominant, other, ratioPP))
+    print("info: components at omega over the last %d periods instead (t = %.3f..%.3f s): E1 %.4f m, "
+          "E2 %.4f m, ratio %s/%s %.2f"
+          % (N_PERIODS, t3, t[-1], harm3["E1"], harm3["E2"], dominant, other,
+             harm3[dominant] / harm3[other] if harm3[other] > 0 else float("inf")))
     print("info: components at 2 omega (second harmonic): E1 %.4f m, E2 %.4f m" % (harm2["E1"], harm2["E2"]))
     ok &= cc.check(ratio >= RATIO,
                    "prismaticTank omega %g: %s amplitude >= %g x %s amplitude (components at the excitation frequency)"

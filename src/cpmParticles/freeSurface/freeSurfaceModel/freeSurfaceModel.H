@@ -20,8 +20,11 @@ Description
     \endverbatim
 
     detect() flags every fluid particle that lies on the free surface.
-    Wall particles are never flagged but do cover their fluid neighbours
-    (a fluid particle against a wall is not on the free surface).
+    Wall particles are never flagged; a fluid particle against a wall is
+    not on the free surface because of the wall. Given the tank's walls
+    (tankSolid), a model can tell the wall behind a face from the dry,
+    empty part of the tank above the liquid, where a wall particle's
+    neighbourhood also reaches (see spoke, 'wallCover').
 
 SourceFiles
     freeSurfaceModel.C
@@ -46,6 +49,8 @@ namespace Foam
 {
 namespace cpm
 {
+
+class tankSolid;
 
 /*---------------------------------------------------------------------------*\
                         Class freeSurfaceModel Declaration
@@ -109,12 +114,14 @@ public:
         //  isFree is resized to x.size(); wall particles get false.
         //  nbr is the solver's neighbour list (radius r_e = 2.1 L0 by
         //  default): models use the neighbours it holds and no others.
+        //  walls, if given, are the tank's walls at x's time.
         virtual void detect
         (
             const vectorField& x,
             const UList<label>& kind,
             const neighbourList& nbr,
-            boolList& isFree
+            boolList& isFree,
+            const tankSolid* walls = nullptr
         ) const = 0;
 
         //- One line for the log: the model and its parameters

@@ -106,7 +106,8 @@ void Foam::cpm::freeSurfaceModels::numberDensity::detect
     const vectorField& x,
     const UList<label>& kind,
     const neighbourList& nbr,
-    boolList& isFree
+    boolList& isFree,
+    const tankSolid*
 ) const
 {
     const label n = x.size();

@@ -16,7 +16,8 @@ Description
     spacing L0 (square in 2D, cubic in 3D) within the radius of the list,
     self excluded: 32 in 3D and 12 in 2D for r_e = 2.1 L0. It is computed
     in the constructor for r_e = 2.1 L0 (the solver's default) and again
-    if detect() is given a list of another radius.
+    if detect() is given a list of another radius. The tank's walls are
+    not used: wall particles count as neighbours wherever they are.
 
     With the default beta = 0.8 the threshold separates the layers of a
     lattice block: for r_e = 2.1 L0 a particle on a flat face has 22 of 32
@@ -120,7 +121,8 @@ public:
             const vectorField& x,
             const UList<label>& kind,
             const neighbourList& nbr,
-            boolList& isFree
+            boolList& isFree,
+            const tankSolid* walls = nullptr
         ) const;
 
         virtual void writeInfo(Ostream& os) const;

@@ -7,6 +7,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "spoke.H"
+#include "tankSolid.H"
 #include "addToRunTimeSelectionTable.H"
 #include "mathematicalConstants.H"
 
@@ -111,6 +112,7 @@ Foam::cpm::freeSurfaceModels::spoke::spoke
     alpha_(coeffs_.getOrDefault<scalar>("alpha", 22.5)),
     beta_(coeffs_.getOrDefault<scalar>("beta", 22.5)),
     minNeighbours_(coeffs_.getOrDefault<label>("minNeighbours", 0)),
+    wallSpheres_(false),
     dirs_(),
     work_()
 {
@@ -149,6 +151,19 @@ Foam::cpm::freeSurfaceModels::spoke::spoke
             << " is constructed" << exit(FatalError);
     }
 
+    const word cover(coeffs_.getOrDefault<word>("wallCover", "solid"));
+    if (cover == "spheres")
+    {
+        wallSpheres_ = true;
+    }
+    else if (cover != "solid")
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "Entry 'wallCover' is '" << cover
+            << "': expected solid (the walls cover the points behind their"
+            << " faces) or spheres (wall particles cover as fluid ones do)"
+            << exit(FatalIOError);
+    }
     makeDirections();
 }
 
@@ -160,7 +175,8 @@ void Foam::cpm::freeSurfaceModels::spoke::detect
     const vectorField& x,
     const UList<label>& kind,
     const neighbourList& nbr,
-    boolList& isFree
+    boolList& isFree,
+    const tankSolid* walls
 ) const
 {
     const label n = x.size();
@@ -200,6 +216,7 @@ void Foam::cpm::freeSurfaceModels::spoke::detect
 
     const vector* dirs = dirs_.cdata();
     const label nDirs = dirs_.size();
+    const tankSolid* solid = wallSpheres_ ? nullptr : walls;
 
     #pragma omp parallel
     {
@@ -228,8 +245,14 @@ void Foam::cpm::freeSurfaceModels::spoke::detect
             // r = x_j - x_i. Neighbours at 2R or more cannot cover.
             const vector xi = x[i];
             label m = 0;
+            bool nearWall = false;
             for (label k = nbr.begin(i); k < nbr.end(i); ++k)
             {
+                if (solid && kind[nbr[k]] != FLUID)
+                {
+                    nearWall = true;
+                    continue;
+                }
                 vector r = x[nbr[k]] - xi;
                 if (twoD) r[normal] = 0;
                 const scalar rr = magSqr(r);
@@ -244,17 +267,20 @@ void Foam::cpm::freeSurfaceModels::spoke::detect
                 }
             }
 
-            bool free = (m == 0);
+            bool free = (m == 0 && !nearWall);
             label last = 0;
 
             for (label p = 0; p < nDirs && !free; ++p)
             {
                 const vector& d = dirs[p];
 
-                const scalar* b = buf + 4*last;
-                if (d.x()*b[0] + d.y()*b[1] + d.z()*b[2] > b[3])
+                if (m)
                 {
-                    continue;
+                    const scalar* b = buf + 4*last;
+                    if (d.x()*b[0] + d.y()*b[1] + d.z()*b[2] > b[3])
+                    {
+                        continue;
+                    }
                 }
 
                 free = true;
@@ -267,6 +293,12 @@ void Foam::cpm::freeSurfaceModels::spoke::detect
                         free = false;
                         break;
                     }
+                }
+
+                // Not covered by liquid: covered if it is in the walls
+                if (free && nearWall && solid->solid(xi + R*d))
+                {
+                    free = false;
                 }
             }
 
@@ -293,7 +325,9 @@ void Foam::cpm::freeSurfaceModels::spoke::writeInfo(Ostream& os) const
     {
         os  << ", minNeighbours = " << minNeighbours_;
     }
-    os  << ")" << endl;
+    os  << (wallSpheres_ ? ", walls cover by particle spheres"
+                         : ", walls cover the points behind their faces")
+        << ")" << endl;
 }
 
 

@@ -15,6 +15,22 @@ Description
     point lies strictly inside the sphere of radius R of some neighbour
     (fluid or wall), i is interior; otherwise it is on the free surface.
 
+    Walls (wallCover): the paper lets wall particles cover points as fluid
+    ones do ('spheres'). But a wall particle's sphere reaches 1.3 L0 into
+    the tank, so above the liquid it covers the upward points of the
+    fluid particle at the contact line, which is then taken for interior:
+    measured in the 2D forced-sway case, that particle, pressed to 0.05 L0
+    from the moving wall with the wall particles above it covering its
+    top, got a Poisson row with a density one side short (p 17 Pa where
+    the surface has 0) and started the short surface waves that then
+    spread over the tank. With 'solid' (default) wall particles are no
+    coverers; a point not covered by a fluid neighbour is covered if it
+    lies in the walls (behind a wall face: tankSolid, the tank shape's
+    inside test at the tank's current pose), so a particle against a wall
+    below the surface stays interior and the dry wall hides nothing.
+    Without the tank's walls (detect() called without them) the rule is
+    'spheres'.
+
     The points are the two poles plus, on each of the ceil(360/alpha)
     meridians, the ceil(180/beta) - 1 points between the poles (so that the
     poles are scanned once only): 114 points for alpha = beta = 22.5 deg.
@@ -45,6 +61,7 @@ Usage
         alpha           22.5;   // deg, interval of the circles of longitude
         beta            22.5;   // deg, interval of the points on a circle
         minNeighbours   0;
+        wallCover       solid;  // or spheres (the paper's)
     }
     \endverbatim
 
@@ -55,6 +72,7 @@ Usage
         alpha         | longitude interval [deg], 0 < alpha <= 90 | no    | 22.5
         beta          | point interval [deg], 0 < beta <= 90      | no    | 22.5
         minNeighbours | fluid particles with fewer neighbours (in the list) are free surface | no | 0
+        wallCover     | solid: walls cover the points behind their faces; spheres: wall particles' spheres | no | solid
     \endtable
 
 SourceFiles
@@ -95,6 +113,10 @@ class spoke
         scalar beta_;
 
         label minNeighbours_;
+
+        //- Wall particles cover with their spheres (the paper) instead of
+        //  the walls covering the points behind their faces
+        bool wallSpheres_;
 
         //- Unit vectors from the particle to the scanned points
         List<vector> dirs_;
@@ -144,7 +166,8 @@ public:
             const vectorField& x,
             const UList<label>& kind,
             const neighbourList& nbr,
-            boolList& isFree
+            boolList& isFree,
+            const tankSolid* walls = nullptr
         ) const;
 
         virtual void writeInfo(Ostream& os) const;

@@ -122,7 +122,7 @@ bool Foam::cpm::cpmSolver::updateGeometry()
     timings_.neighbours = lap(t0);
 
     weight_.density(x, nbr_, mass_, cloud_.rho());
-    freeSurface_->detect(x, kind, nbr_, isFree_);
+    freeSurface_->detect(x, kind, nbr_, isFree_, walls_.get());
     timings_.freeSurface = lap(t0);
 
     ops_.update(x, kind, nbr_, &isFree_);
@@ -294,6 +294,7 @@ void Foam::cpm::cpmSolver::writeOutline() const
 void Foam::cpm::cpmSolver::moveWalls(const scalar t)
 {
     motion_.kinematics(t, x0Wall_, xWallNew_, UWallNew_, AWallNew_);
+    walls_->setPose(motion_.transformation(t));
 
     vectorField& x = cloud_.positions();
     vectorField& U = cloud_.U();
@@ -407,6 +408,7 @@ Foam::cpm::cpmSolver::cpmSolver(Time& runTime)
     re_(readSpace(cpmDict_, space_)),
     nWallLayers_(0),
     tank_(),
+    walls_(),
     fluid_(),
     motion_(tankMotion::New(runTime)),
     x0Wall_(),
@@ -565,6 +567,7 @@ Foam::cpm::cpmSolver::cpmSolver(Time& runTime)
     }
 
     tank_ = tankShape::New(tankDict_.subDict("tank"), space_);
+    walls_.reset(new tankSolid(tank_()));
     fluid_.reset(new fluidRegion(tankDict_.subDict("fluid"), tank_->bounds()));
 
     mass_ = rho0_/weight_.latticeSum(space_.L0, space_.nDims);

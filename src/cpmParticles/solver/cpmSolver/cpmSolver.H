@@ -64,6 +64,7 @@ SourceFiles
 #include "particleShifting.H"
 #include "cpmLinearSolver.H"
 #include "tankShape.H"
+#include "tankSolid.H"
 #include "fluidRegion.H"
 #include "cpmCloudFields.H"
 #include "tankMotion.H"
@@ -121,6 +122,10 @@ private:
         label nWallLayers_;
 
         autoPtr<tankShape> tank_;
+
+        //- The tank's walls at the current pose, for the free-surface test
+        autoPtr<tankSolid> walls_;
+
         autoPtr<fluidRegion> fluid_;
 
         //- Tank kinematics from constant/dynamicMeshDict (registered)
