@@ -4,7 +4,7 @@ This file is part of cpmSloshFoam.
 
 What it reads (see .dev/caseFormat.md):
     <case>/<time>/lagrangian/cpmCloud/positions   legacy v1706 Cloud format, "(x y z) celli" per particle
-    <case>/<time>/lagrangian/cpmCloud/{U,p,rho,kind,freeSurface}
+    <case>/<time>/lagrangian/cpmCloud/{U,p,rho,kind,freeSurface,a}
                                                  OpenFOAM ascii fields: "N ( ... )" or the uniform "N{v}"
 Every field of a cloud lists the particles in the same order, and the solver keeps that order over time,
 so particle i of one time is particle i of every other time.

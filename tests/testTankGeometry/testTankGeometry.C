@@ -1031,6 +1031,99 @@ int main()
         );
     }
 
+    section("wall normals");
+    // 7. tankShape::wallNormal at every wall particle (R = (layers + 1/2)
+    //    L0, as the solver uses it): unit, pointing into the wall (a step
+    //    of L0 along it stays outside the liquid, 3 L0 back along it is
+    //    inside); on the faces of a box exactly the face normal
+    {
+        auto normals = [&](const std::string& name, const tankShape& tank, const dictionary& fd,
+                           const spaceInfo& sp, const bool isBox, const boundBox& box)
+        {
+            const fluidRegion fluid(fd, tank.bounds());
+            const particles P(generate(tank, fluid));
+            const scalar R = (nLayers + 0.5)*sp.L0;
+            label nBad = 0, nFace = 0, nFaceBad = 0, nUsed = 0;
+            scalar worstFace = 0;
+            // Only wall particles with a fluid particle within r_e (the
+            // ones with a pressure row); deeper corner particles have no
+            // defined normal and are never used
+            const latticeKey key{P.fluid.size() ? P.fluid[0] : point::zero, sp.L0};
+            const std::unordered_set<long long> fluidKeys(keys(P.fluid, key));
+            const label m = label(re);
+            for (const point& w : P.wall)
+            {
+                bool wet = false;
+                for (label i = -m; i <= m && !wet; ++i)
+                for (label j = -m; j <= m && !wet; ++j)
+                for (label k = -m; k <= m && !wet; ++k)
+                {
+                    vector o(i, j, k);
+                    if (sp.twoD() && o[sp.normal] != 0) continue;
+                    if (mag(o) <= re && fluidKeys.count(key(w + sp.L0*o))) wet = true;
+                }
+                if (!wet) continue;
+                ++nUsed;
+                const vector n(tank.wallNormal(w, R));
+                const bool ok =
+                    mag(mag(n) - 1) < 1e-9
+                 && !tank.inside(w + sp.L0*n) && tank.inside(w - 3*sp.L0*n);
+                if (!ok) ++nBad;
+                if (isBox)
+                {
+                    // outside the box in exactly one in-plane direction
+                    label nOut = 0; direction axis = 0; scalar sign = 0;
+                    for (direction c = 0; c < 3; ++c)
+                    {
+                        if (sp.twoD() && c == sp.normal) continue;
+                        if (w[c] < box.min()[c]) { ++nOut; axis = c; sign = -1; }
+                        if (w[c] > box.max()[c]) { ++nOut; axis = c; sign = 1; }
+                    }
+                    // ... and at least R from the other faces' planes
+                    bool clear = true;
+                    for (direction c = 0; c < 3; ++c)
+                    {
+                        if (c == axis || (sp.twoD() && c == sp.normal)) continue;
+                        clear = clear && w[c] > box.min()[c] + R && w[c] < box.max()[c] - R;
+                    }
+                    if (nOut == 1 && clear)
+                    {
+                        ++nFace;
+                        vector e(Zero);
+                        e[axis] = sign;
+                        worstFace = max(worstFace, mag(n - e));
+                        if (mag(n - e) > 1e-12) ++nFaceBad;
+                    }
+                }
+            }
+            check
+            (
+                nBad == 0 && nFaceBad == 0 && nUsed > 0 && (!isBox || nFace > 0),
+                name + ": wall normals unit and into the wall" + (isBox ? ", face normal on the faces" : ""),
+                fmt("%g wall particles, %g next to fluid, %g wrong", P.wall.size(), nUsed, nBad)
+              + (isBox ? fmt("; %g on a face, %g off the face normal (max %.1e)", nFace, nFaceBad, worstFace) : "")
+            );
+        };
+        {
+            spaceInfo sp; sp.L0 = 0.01;
+            const dictionary bd(makeDict("type box; min (0.02 -0.1 0); max (0.32 0.1 0.25);"));
+            const tankShapes::boxTank box(bd, sp);
+            normals("box 3D", box, makeDict("type depth; depth 0.1;"), sp, true, box.bounds());
+        }
+        {
+            spaceInfo sp; sp.L0 = 0.01; sp.nDims = 2; sp.normal = 1; sp.c0 = 0; sp.c1 = 2;
+            const dictionary bd(makeDict("type box; min (0 0 0); max (0.5 0 0.3);"));
+            const tankShapes::boxTank box(bd, sp);
+            normals("box 2D", box, makeDict("type depth; depth 0.15;"), sp, true, box.bounds());
+        }
+        {
+            spaceInfo sp; sp.L0 = lng.H/30;
+            const tankShapes::prismaticTank tank(makeDict(lng.dict()), sp);
+            normals("prismatic (chamfers)", tank, makeDict("type fillRatio; fillRatio 0.5;"), sp, false,
+                    tank.bounds());
+        }
+    }
+
     section("done");
     std::printf
     (

@@ -109,6 +109,11 @@ public:
         //- Whether a point lies inside the liquid domain (walls excluded)
         virtual bool inside(const point& p) const = 0;
 
+        //- Unit normal into the walls at a wall point p (tank frame), from
+        //  the inside test sampled at distance R around p; zero if p is
+        //  surrounded by wall or by liquid alike
+        vector wallNormal(const point& p, const scalar R) const;
+
         //- Volume of the liquid domain below the fluid region, for checks
         virtual scalar volume() const = 0;
 

@@ -136,13 +136,27 @@ Foam::cpm::cpmCloudFields::cpmCloudFields
             runTime, cloudName, "freeSurface",
             read_ ? IOobject::READ_IF_PRESENT : IOobject::NO_READ
         )
-    )
+    ),
+    a_
+    (
+        // Written since 2026-12 (wall pressure); older cases restart
+        fieldIO
+        (
+            runTime, cloudName, "a",
+            read_ ? IOobject::READ_IF_PRESENT : IOobject::NO_READ
+        )
+    ),
+    aRead_(read_ && (a_.size() == size()) && size())
 {
     if (read_)
     {
         if (freeSurface_.empty() && size())
         {
             freeSurface_.setSize(size(), 0);
+        }
+        if (a_.empty() && size())
+        {
+            a_.setSize(size(), Zero);
         }
         checkSizes();
     }
@@ -187,6 +201,7 @@ void Foam::cpm::cpmCloudFields::setSize(const label n)
     grow(U_);
     grow(p_);
     grow(rho_);
+    grow(a_);
 
     // Labels: Zero is not convertible to label in v1912
     const label n0 = kind_.size();
@@ -206,7 +221,7 @@ void Foam::cpm::cpmCloudFields::checkSizes() const
 
     const bool ok =
         U_.size() == n && p_.size() == n && rho_.size() == n
-     && kind_.size() == n && freeSurface_.size() == n;
+     && kind_.size() == n && freeSurface_.size() == n && a_.size() == n;
 
     if (!ok)
     {
@@ -216,7 +231,7 @@ void Foam::cpm::cpmCloudFields::checkSizes() const
             << "):" << nl
             << "    U " << U_.size() << ", p " << p_.size()
             << ", rho " << rho_.size() << ", kind " << kind_.size()
-            << ", freeSurface " << freeSurface_.size()
+            << ", freeSurface " << freeSurface_.size() << ", a " << a_.size()
             << exit(FatalError);
     }
 }
@@ -238,6 +253,7 @@ bool Foam::cpm::cpmCloudFields::writeObject
     ok = rho_.writeObject(fmt, ver, cmp, valid) && ok;
     ok = kind_.writeObject(fmt, ver, cmp, valid) && ok;
     ok = freeSurface_.writeObject(fmt, ver, cmp, valid) && ok;
+    ok = a_.writeObject(fmt, ver, cmp, valid) && ok;
 
     return ok;
 }

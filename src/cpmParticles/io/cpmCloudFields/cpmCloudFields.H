@@ -8,7 +8,7 @@ Class
     Foam::cpm::cpmCloudFields
 
 Description
-    The six per-particle fields of a CPM cloud, stored as OpenFOAM
+    The seven per-particle fields of a CPM cloud, stored as OpenFOAM
     lagrangian files in <time>/lagrangian/<cloudName>/:
 
     \table
@@ -19,16 +19,18 @@ Description
         rho         | scalarField            | density [kg/m^3]
         kind        | labelField             | 0 fluid, 1 wall (particleKind)
         freeSurface | labelField             | 1 on the free surface, else 0
+        a           | vectorField            | acceleration of the last step [m/s^2]
+                    |                        | (fluid; the wall's for wall particles)
     \endtable
 
     ParaView's OpenFOAM reader shows them as region lagrangian/<cloudName>
     (it also needs constant/polyMesh, see tankOutlineMesh).
 
     The bundle is itself a regIOobject registered to Time with AUTO_WRITE,
-    while the six fields are registered with NO_WRITE: runTime.write()
+    while the seven fields are registered with NO_WRITE: runTime.write()
     therefore goes through writeObject() here, which stops with a
     FatalError if the sizes differ (ParaView silently drops fields whose
-    length is not the particle count) and then writes all six. Each file
+    length is not the particle count) and then writes all seven. Each file
     goes to the current time folder: regIOobject::writeObject moves the
     instance of objects registered to Time to time().timeName() on write.
 
@@ -48,7 +50,8 @@ Usage
 
     Reading: positions, U, p, rho and kind must exist (MUST_READ, or when
     positions exists with READ_IF_PRESENT); a missing freeSurface file is
-    taken as all zeros.
+    taken as all zeros, a missing a file as unknown (accelerationRead()
+    false; the solver then starts from the tank's rigid-body motion).
 
 SourceFiles
     cpmCloudFields.C
@@ -101,6 +104,10 @@ private:
         IOField<scalar> rho_;
         IOField<label> kind_;
         IOField<label> freeSurface_;
+        IOField<vector> a_;
+
+        //- Whether a was read from a file
+        bool aRead_;
 
 
     // Private Member Functions
@@ -201,6 +208,13 @@ public:
 
             labelField& freeSurface() { return freeSurface_; }
             const labelField& freeSurface() const { return freeSurface_; }
+
+            vectorField& a() { return a_; }
+            const vectorField& a() const { return a_; }
+
+            //- Whether the accelerations were read (restart of a case
+            //  that wrote them)
+            bool accelerationRead() const { return aRead_; }
 
 
         // The IO objects, e.g. for their instance() or objectPath()

@@ -21,7 +21,9 @@ void Foam::cpm::pressureEquation::assemble
     const scalarField& source,
     const scalar rho0,
     const vector& g,
-    const vectorField& wallAcc
+    const vectorField& wallAcc,
+    const vectorField* fluidAcc,
+    const vectorField* wallNormal
 )
 {
     const label n = x.size();
@@ -127,7 +129,17 @@ void Foam::cpm::pressureEquation::assemble
                 if (kind[j] != FLUID) continue;
                 const scalar W = weight(mag(x[j] - x[i]));
                 sumW += W;
-                rhs += W*(ga & (x[i] - x[j]));
+                if (fluidAcc)
+                {
+                    const vector& nw = (*wallNormal)[i];
+                    const vector& af = (*fluidAcc)[j];
+                    const vector G(g - af + ((af - wallAcc[i]) & nw)*nw);
+                    rhs += W*(G & (x[i] - x[j]));
+                }
+                else
+                {
+                    rhs += W*(ga & (x[i] - x[j]));
+                }
                 const label rj = rowOf_[j];
                 if (rj >= 0)
                 {

@@ -30,6 +30,24 @@ Description
     pressure field that is consistent to first order across the wall:
     hydrostatics is exact, and fluid pressed against a wall raises its own
     density and pressure and is pushed back, which stops penetration.
+
+    With the fluid's accelerations a_f (of the last step) and the wall
+    normals n_w given (cpmProperties 'wallPressureExtrapolation
+    fluidAcceleration', the default), the gradient along the wall is the
+    fluid's own, from Euler's equation grad p = rho (g - a), and only the
+    normal part is the wall condition:
+
+        (g - a_w) -> (g - a_f) + ((a_f - a_w) . n_w) n_w.
+
+    Why: the offsets x_w - x_f also run along the wall (at a contact line
+    all fluid neighbours lie below the wall particle), where Adami's form
+    imposes the hydrostatic gradient of the tank frame and so holds the
+    liquid next to the wall back from accelerating vertically. Measured in
+    the 2D forced sway (tests/pending/forcedSway2D): the first column of
+    liquid lagged the rest and fell back in one piece, launching short
+    waves; the wall-gauge error in the first period fell from 6.6 % / 9.7 %
+    to 2.0 % / 2.3 %. The normal part must stay the wall's: with a_f in
+    full the feedback through the floor blew the run up within 0.6 s.
     Solving the wall rows together with the fluid ones (rather than
     extrapolating after the solve) keeps this consistent within the step.
     Wall rows are scaled by 1/L0^2 to match the fluid rows.
@@ -123,7 +141,9 @@ public:
     // Member Functions
 
         //- Assemble lap p = source (per particle, fluid rows) for the
-        //  current positions
+        //  current positions. fluidAcc and wallNormal (both or neither,
+        //  per particle): the fluid's acceleration and the walls' normals
+        //  for the wall rows (see Description)
         void assemble
         (
             const vectorField& x,
@@ -135,7 +155,9 @@ public:
             const scalarField& source,
             const scalar rho0,
             const vector& g,
-            const vectorField& wallAcc
+            const vectorField& wallAcc,
+            const vectorField* fluidAcc = nullptr,
+            const vectorField* wallNormal = nullptr
         );
 
         //- The source of Eq. (3): rho*/dt^2 (rho0 - rho*)/rho0

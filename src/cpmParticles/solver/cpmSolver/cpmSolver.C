@@ -317,6 +317,20 @@ void Foam::cpm::cpmSolver::moveWalls(const scalar t)
         }
         U[i] = space_.project(UWallNew_[w]);
         wallAcc_[i] = space_.project(AWallNew_[w]);
+        cloud_.a()[i] = wallAcc_[i];
+    }
+    if (wallFluidAcc_)
+    {
+        const septernion T(motion_.transformation(t));
+        #pragma omp parallel for schedule(static)
+        for (label w = 0; w < nW; ++w)
+        {
+            nWall_[nFluid_ + w] = space_.project
+            (
+                T.transformPoint(x0Wall_[w] + n0Wall_[w])
+              - T.transformPoint(x0Wall_[w])
+            );
+        }
     }
 }
 
@@ -426,6 +440,7 @@ Foam::cpm::cpmSolver::cpmSolver(Time& runTime)
     shifting_(space_, cpmDict_),
     incrementalSource_(false),
     densityRelaxation_(1),
+    wallFluidAcc_(true),
     clampNegative_(cpmDict_.getOrDefault<bool>("clampNegativePressure", false)),
     pSolver_
     (
@@ -501,6 +516,27 @@ Foam::cpm::cpmSolver::cpmSolver(Time& runTime)
                     << " accumulated density error corrected per step)"
                     << exit(FatalIOError);
             }
+        }
+    }
+
+    {
+        const word wx
+        (
+            cpmDict_.getOrDefault<word>
+            (
+                "wallPressureExtrapolation", "fluidAcceleration"
+            )
+        );
+        if (wx == "fluidAcceleration") wallFluidAcc_ = true;
+        else if (wx == "wallAcceleration") wallFluidAcc_ = false;
+        else
+        {
+            FatalIOErrorInFunction(cpmDict_)
+                << "Entry 'wallPressureExtrapolation' is '" << wx
+                << "': expected fluidAcceleration (along the wall the fluid"
+                << " neighbour's own acceleration, normal to it the wall's)"
+                << " or wallAcceleration (the wall's in every direction,"
+                << " Adami et al. 2012)" << exit(FatalIOError);
         }
     }
 
@@ -660,6 +696,37 @@ Foam::cpm::cpmSolver::cpmSolver(Time& runTime)
         }
     }
 
+    // Wall normals in the tank frame; the liquid's initial acceleration:
+    // that of the tank (it starts at rest relative to it)
+    if (wallFluidAcc_)
+    {
+        const label nW = x0Wall_.size();
+        n0Wall_.setSize(nW);
+        const scalar R = (nWallLayers_ + 0.5)*space_.L0;
+        for (label w = 0; w < nW; ++w)
+        {
+            n0Wall_[w] = space_.project(tank_->wallNormal(x0Wall_[w], R));
+        }
+        nWall_.setSize(cloud_.size(), Zero);
+        for (label w = 0; w < nW; ++w)
+        {
+            nWall_[nFluid_ + w] = n0Wall_[w];
+        }
+    }
+    if (!cloud_.accelerationRead())
+    {
+        vectorField& a = cloud_.a();
+        a = Zero;
+        if (motion_.moving())
+        {
+            fluidInTankFrame(runTime.value());
+            for (label i = 0; i < nFluid_; ++i)
+            {
+                a[i] = space_.project(ARigid_[i]);
+            }
+        }
+    }
+
     // Log the active models
     Info<< nl << "cpmSloshFoam: Consistent Particle Method, "
         << space_.nDims << "D";
@@ -710,7 +777,13 @@ Foam::cpm::cpmSolver::cpmSolver(Time& runTime)
              + Foam::name(densityRelaxation_) + " x (rho0 - rho^n))"
              : string("density (Eq. 3)")
            )
-        << ", wall particles implicit (generalised wall pressure)" << nl
+        << ", wall particles implicit (generalised wall pressure, "
+        << (
+               wallFluidAcc_
+             ? "fluid acceleration along the wall"
+             : "wall acceleration (Adami)"
+           )
+        << ")" << nl
         << "    time step: "
         << (adjustTimeStep_ ? "adjustable, maxCo " : "fixed")
         << (adjustTimeStep_ ? Foam::name(maxCo_) : word()) << nl
@@ -798,6 +871,13 @@ bool Foam::cpm::cpmSolver::evolve()
         moveWalls(runTime_.value());
     }
 
+    U0_.resize(nFluid_);
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < nFluid_; ++i)
+    {
+        U0_[i] = U[i];
+    }
+
     // 1. Predictor, viscous term from the previous step's operators
     Ustar_.resize(n);
     const bool viscous = (nu_ > 0);
@@ -842,7 +922,9 @@ bool Foam::cpm::cpmSolver::evolve()
     }
     ppe_.assemble
     (
-        x, kind, isFree_, nbr_, ops_, weight_, source_, rho0_, g, wallAcc_
+        x, kind, isFree_, nbr_, ops_, weight_, source_, rho0_, g, wallAcc_,
+        wallFluidAcc_ ? &cloud_.a() : nullptr,
+        wallFluidAcc_ ? &nWall_ : nullptr
     );
     pOld_ = p;
     solverPerformance perf = ppe_.solve(pSolver_(), p);
@@ -892,6 +974,18 @@ bool Foam::cpm::cpmSolver::evolve()
         U[i] += dU;
         x[i] += dt*dU;
     }
+    {
+        // The step's acceleration, for the next wall pressures and the
+        // output (collisions excluded: impulsive, not a pressure gradient)
+        vectorField& a = cloud_.a();
+        const scalar invDt = 1.0/dt;
+        #pragma omp parallel for schedule(static)
+        for (label i = 0; i < nFluid_; ++i)
+        {
+            a[i] = (U[i] - U0_[i])*invDt;
+        }
+    }
+
     // 7. Collision of pairs that came too close
     nCollided_ = collision_.apply(x, U, kind, nbr_, nFluid_, dt);
 

@@ -40,6 +40,7 @@ Usage
                                         densityWeight{}, collision{},
                                         shifting{}, pressureSource,
                                         densityRelaxation,
+                                        wallPressureExtrapolation,
                                         clampNegativePressure
         constant/tankProperties       | tank{}, fluid{}
         system/fvSolution             | solvers{p{}}
@@ -134,6 +135,11 @@ private:
         //- Wall particle positions in the tank frame
         pointField x0Wall_;
 
+        //- Wall normals (into the wall), tank frame (per wall particle)
+        //  and global (per particle, zero for fluid)
+        vectorField n0Wall_;
+        vectorField nWall_;
+
         densityWeight weight_;
 
         //- Particle mass, Eq. (6)
@@ -161,6 +167,11 @@ private:
         //  (incremental source only)
         scalar densityRelaxation_;
 
+        //- Wall pressure extrapolated along the wall with the fluid's own
+        //  acceleration, normal to it with the wall's (true), or with the
+        //  wall's in every direction (Adami et al.; see pressureEquation)
+        bool wallFluidAcc_;
+
         //- Cut negative fluid pressure at zero after the solve
         bool clampNegative_;
 
@@ -182,6 +193,7 @@ private:
             scalarField rhoN_;
             vectorField Ustar_;
             vectorField wallAcc_;
+            vectorField U0_;
             scalarField source_;
             scalarField pOld_;
             pointField xWallNew_;

@@ -1,4 +1,4 @@
-"""Checks of the forced-sway case test (tests/pending/forcedSway2D/run).
+"""Checks of the forced-sway case test (tests/cases/forcedSway2D/run).
 
 Usage: check.py <caseDir> <L> <d> <A> <sigma> <endTime> [<restCase>]
 
