@@ -294,7 +294,8 @@ void Foam::cpm::cpmSolver::writeOutline() const
 void Foam::cpm::cpmSolver::moveWalls(const scalar t)
 {
     motion_.kinematics(t, x0Wall_, xWallNew_, UWallNew_, AWallNew_);
-    walls_->setPose(motion_.transformation(t));
+    const septernion T(motion_.transformation(t));
+    walls_->setPose(T);
 
     vectorField& x = cloud_.positions();
     vectorField& U = cloud_.U();
@@ -321,15 +322,11 @@ void Foam::cpm::cpmSolver::moveWalls(const scalar t)
     }
     if (wallFluidAcc_)
     {
-        const septernion T(motion_.transformation(t));
+        const quaternion& R = T.r();
         #pragma omp parallel for schedule(static)
         for (label w = 0; w < nW; ++w)
         {
-            nWall_[nFluid_ + w] = space_.project
-            (
-                T.transformPoint(x0Wall_[w] + n0Wall_[w])
-              - T.transformPoint(x0Wall_[w])
-            );
+            nWall_[nFluid_ + w] = space_.project(R.transform(n0Wall_[w]));
         }
     }
 }
