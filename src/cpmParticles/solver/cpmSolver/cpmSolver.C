@@ -317,8 +317,7 @@ void Foam::cpm::cpmSolver::moveWalls(const scalar t)
             x[i] = xWallNew_[w];
         }
         U[i] = space_.project(UWallNew_[w]);
-        wallAcc_[i] = space_.project(AWallNew_[w]);
-        cloud_.a()[i] = wallAcc_[i];
+        cloud_.a()[i] = space_.project(AWallNew_[w]);
     }
     if (wallFluidAcc_)
     {
@@ -787,7 +786,6 @@ Foam::cpm::cpmSolver::cpmSolver(Time& runTime)
         << "    particles: " << nFluid_ << " fluid, "
         << cloud_.size() - nFluid_ << " wall" << nl << endl;
 
-    wallAcc_.setSize(cloud_.size(), Zero);
     if (motion_.moving())
     {
         moveWalls(runTime.value());
@@ -919,7 +917,7 @@ bool Foam::cpm::cpmSolver::evolve()
     }
     ppe_.assemble
     (
-        x, kind, isFree_, nbr_, ops_, weight_, source_, rho0_, g, wallAcc_,
+        x, kind, isFree_, nbr_, ops_, weight_, source_, rho0_, g, cloud_.a(),
         wallFluidAcc_ ? &cloud_.a() : nullptr,
         wallFluidAcc_ ? &nWall_ : nullptr
     );

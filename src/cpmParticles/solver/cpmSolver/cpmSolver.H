@@ -192,7 +192,6 @@ private:
             boolList isFree_;
             scalarField rhoN_;
             vectorField Ustar_;
-            vectorField wallAcc_;
             vectorField U0_;
             scalarField source_;
             scalarField pOld_;
