@@ -268,6 +268,92 @@ static void densityTest(const spaceInfo& sp, const word& tag)
         fmt("jump %.2e", mag(a - b)/b));
 }
 
+
+//- Spray: a surface particle of a lattice block gets the linear fit, a
+//  droplet of three particles (fewer neighbours than minLinearFitNeighbours)
+//  none, unless the threshold is lowered to the fit's unknowns
+static void sprayTest(const spaceInfo& sp, const word& tag)
+{
+    const scalar L0 = 0.01;
+    const scalar re = 2.1*L0;
+    spaceInfo s(sp); s.L0 = L0;
+    particleSet ps = makeSet(s, s.twoD() ? 10 : 6, L0, 0.0, re, 3);
+    const label nBlock = ps.x.size();
+
+    // Droplet far from the block: a corner of nDims + 1 particles, each
+    // with nDims neighbours (the linear fit determined, nothing to spare)
+    const label nSide = s.twoD() ? 10 : 6;
+    const vector o(1, 1, 1);
+    ps.x.append(o);
+    for (direction c = 0; c < 3; ++c)
+    {
+        if (s.twoD() && c == s.normal) continue;
+        vector e(Zero); e[c] = L0;
+        ps.x.append(o + e);
+    }
+    ps.kind.setSize(ps.x.size(), label(FLUID));
+
+    cellLinkedList cll(s);
+    neighbourList nbr;
+    cll.build(ps.x, re, nbr);
+
+    // Block surface particle: on the top face (c1 = z largest), 2 L0 in
+    // from the side faces
+    label iSurf = -1;
+    for (label i = 0; i < nBlock; ++i)
+    {
+        const vector& p = ps.x[i];
+        bool ok = mag(p.z() - (nSide - 1)*L0) < 1e-12 && mag(p.x() - 2*L0) < 1e-12;
+        if (!s.twoD()) ok = ok && mag(p.y() - 2*L0) < 1e-12;
+        if (ok) iSurf = i;
+    }
+    boolList isFree(ps.x.size(), false);
+    for (label i = nBlock; i < ps.x.size(); ++i) isFree[i] = true;
+    if (iSurf >= 0) isFree[iSurf] = true;
+
+    // A linear field: the fit reproduces it exactly where it is made
+    vector b(Zero); b[s.c0] = 2.0; b[s.c1] = -3.0; if (!s.twoD()) b.z() = 5.0;
+    scalarField f(ps.x.size());
+    forAll(f, i) f[i] = b & ps.x[i];
+
+    for (const label minN : {-1, s.nDims})
+    {
+        dictionary d; dictionary od;
+        od.add("gradientShift", word("none"));
+        if (minN > 0) od.add("minLinearFitNeighbours", minN);
+        d.add("operators", od);
+        taylorOperators ops(s, re, d);
+        ops.update(ps.x, ps.kind, nbr, &isFree);
+
+        const word how(minN > 0 ? "minLinearFitNeighbours " + Foam::name(minN) : word("default"));
+        label nDropNone = 0, nDropFirst = 0;
+        scalar dropErr = 0;
+        for (label i = nBlock; i < ps.x.size(); ++i)
+        {
+            if (ops.stencil(i) == taylorOperators::NONE) ++nDropNone;
+            if (ops.stencil(i) == taylorOperators::FIRST) ++nDropFirst;
+            dropErr = max(dropErr, mag(ops.grad(i, nbr, f) - (ops.stencil(i) == taylorOperators::NONE ? vector::zero : b)));
+        }
+        const label nDrop = ps.x.size() - nBlock;
+        const vector gS = iSurf >= 0 ? ops.grad(iSurf, nbr, f) : vector(GREAT, 0, 0);
+        check(iSurf >= 0 && ops.stencil(iSurf) == taylorOperators::FIRST && mag(gS - b) < 1e-9*mag(b),
+            tag + ", " + how + ": block surface particle gets the exact linear gradient",
+            fmt("%g neighbours, error %.2e", iSurf >= 0 ? nbr.count(iSurf) : -1, mag(gS - b)));
+        if (minN < 0)
+        {
+            check(nDropNone == nDrop && dropErr == 0,
+                tag + ", default: droplet particles get no gradient (ballistic)",
+                fmt("%g of %g none, largest gradient %.2e", nDropNone, nDrop, dropErr));
+        }
+        else
+        {
+            check(nDropFirst == nDrop && dropErr < 1e-9*mag(b),
+                tag + ", " + how + ": droplet particles get the linear fit",
+                fmt("%g of %g first-order, error %.2e", nDropFirst, nDrop, dropErr));
+        }
+    }
+}
+
 int main(int argc, char* argv[])
 {
     spaceInfo s3; s3.nDims = 3;
@@ -279,6 +365,8 @@ int main(int argc, char* argv[])
     convergenceTest(s2, "2D");
     densityTest(s3, "3D");
     densityTest(s2, "2D");
+    sprayTest(s3, "3D");
+    sprayTest(s2, "2D");
 
     Info<< "testOperators: " << nFailed << " failed" << endl;
     return nFailed ? 1 : 0;

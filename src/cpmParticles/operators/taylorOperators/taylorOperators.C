@@ -186,6 +186,7 @@ Foam::cpm::taylorOperators::taylorOperators
     space_(space),
     re_(re),
     minRcond_(1e-6),
+    minLinearNbr_(2*space.nDims),
     minLapDiag_(0),
     minLapDiagFactor_(0.1),
     shift_(shiftType::none),
@@ -209,6 +210,18 @@ Foam::cpm::taylorOperators::taylorOperators
             surfaceGradientType::firstOrder
         );
         minRcond_ = dPtr->getOrDefault<scalar>("minRcond", minRcond_);
+        minLinearNbr_ = dPtr->getOrDefault<label>
+        (
+            "minLinearFitNeighbours", minLinearNbr_
+        );
+        if (minLinearNbr_ < space_.nDims)
+        {
+            FatalIOErrorInFunction(*dPtr)
+                << "Entry 'minLinearFitNeighbours' is " << minLinearNbr_
+                << ": expected >= " << space_.nDims << " (the unknowns of"
+                << " the linear fit in " << space_.nDims << "D)"
+                << exit(FatalIOError);
+        }
 
         minLapDiagFactor_ =
             dPtr->getOrDefault<scalar>("minLaplacianDiagonal", 0.1);
@@ -261,11 +274,16 @@ void Foam::cpm::taylorOperators::update
     for (label i = 0; i < n; ++i)
     {
         level lev = NONE;
+        const bool linearOk = (nbr.count(i) >= minLinearNbr_);
         if (kind[i] == FLUID && surfaceFirst && isFree && (*isFree)[i])
         {
             // Dirichlet particles need no Laplacian; a linear fit of their
             // one-sided stencil is the robust gradient (see header)
-            if (threeD ? fit<3>(i, x, nbr, FIRST) : fit<2>(i, x, nbr, FIRST))
+            if
+            (
+                linearOk
+             && (threeD ? fit<3>(i, x, nbr, FIRST) : fit<2>(i, x, nbr, FIRST))
+            )
             {
                 lev = FIRST;
                 ++cs;
@@ -281,13 +299,13 @@ void Foam::cpm::taylorOperators::update
             {
                 if (fit<9>(i, x, nbr, FULL)) lev = FULL;
                 else if (fit<6>(i, x, nbr, REDUCED)) lev = REDUCED;
-                else if (fit<3>(i, x, nbr, FIRST)) lev = FIRST;
+                else if (linearOk && fit<3>(i, x, nbr, FIRST)) lev = FIRST;
             }
             else
             {
                 if (fit<5>(i, x, nbr, FULL)) lev = FULL;
                 else if (fit<4>(i, x, nbr, REDUCED)) lev = REDUCED;
-                else if (fit<2>(i, x, nbr, FIRST)) lev = FIRST;
+                else if (linearOk && fit<2>(i, x, nbr, FIRST)) lev = FIRST;
             }
 
             switch (lev)
@@ -349,6 +367,7 @@ void Foam::cpm::taylorOperators::writeInfo(Ostream& os) const
         << shiftTypeNames[shift_] << ", freeSurfaceGradient "
         << surfaceGradientTypeNames[surfaceGradient_]
         << ", minRcond " << minRcond_
+        << ", minLinearFitNeighbours " << minLinearNbr_
         << ", minLaplacianDiagonal " << minLapDiagFactor_ << nl;
 }
 

@@ -61,6 +61,16 @@ Description
     dt = 2 ms): largest displacement after 1 s 0.013 L0 with firstOrder,
     0.41 L0 with full (the fit of Eq. 11 everywhere).
 
+    Spray. The linear fit (free-surface particles, and the first-order
+    fallback) needs at least minLinearFitNeighbours neighbours (default
+    2 nDims: twice its unknowns); a particle with fewer gets no pressure
+    gradient and flies ballistically. With as many neighbours as unknowns the fit is a plane
+    through three pressures and amplifies any error in them: in the
+    sloshingTank3D tutorial a droplet of two particles on the upper chamfer
+    (one fluid and two wall neighbours, the walls' pressures extrapolated)
+    went from 29 g to 184 g to 1,000 g in three steps and stopped the run
+    on the speed limit at 12.4 s.
+
 Usage
     In constant/cpmProperties:
     \verbatim
@@ -69,6 +79,7 @@ Usage
         gradientShift   minNeighbour;   // minNeighbour | minNeighbourEverywhere | none
         freeSurfaceGradient firstOrder; // firstOrder | full
         minRcond        1e-6;           // fallback threshold
+        minLinearFitNeighbours 6;     // default 2 nDims; fewer: ballistic
         minLaplacianDiagonal 0.1;       // fallback threshold, units 2 nDims/L0^2 (lattice: 0.40-0.45)
     }
     \endverbatim
@@ -131,6 +142,10 @@ private:
         scalar re_;
 
         scalar minRcond_;
+
+        //- Fewest neighbours of a linear fit (entry
+        //  minLinearFitNeighbours); fewer: no gradient (ballistic)
+        label minLinearNbr_;
 
         //- Smallest accepted -diagonal sum_j d_ij of a Laplacian stencil,
         //  and that value in units of 2 nDims/L0^2

@@ -454,6 +454,8 @@ Foam::cpm::cpmSolver::cpmSolver(Time& runTime)
     nReflected_(0),
     nCollided_(0),
     maxShift_(0),
+    maxAcc_(0),
+    maxAccParticle_(-1),
     speedLimit_(GREAT),
     stepIndex_(0),
     adjustTimeStep_
@@ -979,6 +981,17 @@ bool Foam::cpm::cpmSolver::evolve()
         {
             a[i] = (U[i] - U0_[i])*invDt;
         }
+        // The largest non-gravitational acceleration: in a violent run the
+        // particle that is about to fly off shows here steps before the
+        // speed limit stops the run
+        maxAcc_ = 0;
+        maxAccParticle_ = -1;
+        for (label i = 0; i < nFluid_; ++i)
+        {
+            const scalar ai = magSqr(a[i] - g);
+            if (ai > maxAcc_) { maxAcc_ = ai; maxAccParticle_ = i; }
+        }
+        maxAcc_ = Foam::sqrt(maxAcc_);
     }
 
     // 7. Collision of pairs that came too close
@@ -1011,7 +1024,17 @@ bool Foam::cpm::cpmSolver::evolve()
         Info<< " (" << ppe_.nPinned() << " shut-in blocks pinned)";
     }
     Info<< ", collisions " << nCollided_
-        << ", max shift " << maxShift_/space_.L0 << " L0" << nl
+        << ", max shift " << maxShift_/space_.L0 << " L0"
+        << ", max |a - g| ";
+    if (mag(g) > 0)
+    {
+        Info<< maxAcc_/mag(g) << " g";
+    }
+    else
+    {
+        Info<< maxAcc_ << " m/s^2";
+    }
+    Info<< " (particle " << maxAccParticle_ << ")" << nl
         << "Timing [s]: neighbours " << timings_.neighbours
         << " operators " << timings_.operators
         << " freeSurface " << timings_.freeSurface

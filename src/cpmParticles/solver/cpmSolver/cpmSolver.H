@@ -217,6 +217,10 @@ private:
         //- Largest particle shift of the last step [m]
         scalar maxShift_;
 
+        //- Largest |a - g| of a fluid particle in the last step, and which
+        scalar maxAcc_;
+        label maxAccParticle_;
+
         //- Fluid speed taken as a blow-up [m/s] (entry speedLimit)
         scalar speedLimit_;
         label stepIndex_;
