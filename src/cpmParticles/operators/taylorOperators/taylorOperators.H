@@ -64,12 +64,13 @@ Description
     Spray. The linear fit (free-surface particles, and the first-order
     fallback) needs at least minLinearFitNeighbours neighbours (default
     2 nDims: twice its unknowns); a particle with fewer gets no pressure
-    gradient and flies ballistically. With as many neighbours as unknowns the fit is a plane
-    through three pressures and amplifies any error in them: in the
-    sloshingTank3D tutorial a droplet of two particles on the upper chamfer
-    (one fluid and two wall neighbours, the walls' pressures extrapolated)
-    went from 29 g to 184 g to 1,000 g in three steps and stopped the run
-    on the speed limit at 12.4 s.
+    gradient and flies ballistically. With as many neighbours as unknowns
+    the fit is a plane through three pressures and amplifies any error in
+    them: in the sloshingTank3D tutorial a droplet of two particles on the
+    upper chamfer (one fluid and two wall neighbours, the walls' pressures
+    extrapolated) went from 29 g to 184 g to 1,000 g in three steps and
+    stopped the run on the speed limit at 12.4 s; with the threshold it
+    runs its 40 s.
 
 Usage
     In constant/cpmProperties:
@@ -79,7 +80,7 @@ Usage
         gradientShift   minNeighbour;   // minNeighbour | minNeighbourEverywhere | none
         freeSurfaceGradient firstOrder; // firstOrder | full
         minRcond        1e-6;           // fallback threshold
-        minLinearFitNeighbours 6;     // default 2 nDims; fewer: ballistic
+        minLinearFitNeighbours 6;       // default 2 nDims; fewer: ballistic
         minLaplacianDiagonal 0.1;       // fallback threshold, units 2 nDims/L0^2 (lattice: 0.40-0.45)
     }
     \endverbatim
