@@ -274,6 +274,23 @@ def readTable(path):
     return rows
 
 
+def readColumns(path):
+    """Table of a function object with a '#' header: (column names from the last '#' line with tabs, rows of floats; 'nan' parsed as NaN)."""
+    names, rows = [], []
+    for line in open(path):
+        if line.startswith("#"):
+            body = line[1:].strip()
+            if "\t" in line:
+                names = [re.sub(r"\s*\[.*\]$", "", c.strip()) for c in line[1:].split("\t") if c.strip()]
+            elif body.startswith("Time"):
+                names = body.split()
+            continue
+        parts = line.split()
+        if parts:
+            rows.append([float(v) for v in parts])
+    return names, rows
+
+
 def check(ok, what, figures=""):
     """Print one PASS/FAIL line; returns ok."""
     print("%s: %s%s" % ("PASS" if ok else "FAIL", what, " (%s)" % figures if figures else ""), flush=True)

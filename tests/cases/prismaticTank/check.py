@@ -38,23 +38,6 @@ RATIO = 5.0
 N_PERIODS = 3
 
 
-def readColumns(path):
-    """(column names from the last '#' line with tabs, rows of floats; 'nan' parsed as NaN)."""
-    names, rows = [], []
-    for line in open(path):
-        if line.startswith("#"):
-            body = line[1:].strip()
-            if "\t" in line:
-                names = [re.sub(r"\s*\[.*\]$", "", c.strip()) for c in line[1:].split("\t") if c.strip()]
-            elif body.startswith("Time"):
-                names = body.split()
-            continue
-        parts = line.split()
-        if parts:
-            rows.append([float(v) for v in parts])
-    return names, rows
-
-
 def harmonic(t, y, w):
     """Amplitude of the component at angular frequency w of y(t): least-squares fit of a + b cos + c sin."""
     n = len(t)
@@ -76,7 +59,7 @@ def main():
                           "rampedOscillatingLinearMotionCoeffs/omega")
     L0 = cc.dictScalar(os.path.join(case, "constant", "cpmProperties"), "spacing")
 
-    names, rows = readColumns(os.path.join(case, "postProcessing", "liquid", "0", "liquidState.dat"))
+    names, rows = cc.readColumns(os.path.join(case, "postProcessing", "liquid", "0", "liquidState.dat"))
     iOut, iN = names.index("nOutside"), names.index("nFluid")
     tEnd = rows[-1][0] if rows else float("nan")
     nanRows = sum(1 for r in rows if any(math.isnan(v) for v in r))
@@ -90,7 +73,7 @@ def main():
                    "prismaticTank omega %g: no fluid particle outside the tank, none lost" % omega,
                    "max nOutside %g, nFluid %s" % (maxOut, nFluid))
 
-    gNames, gRows = readColumns(os.path.join(case, "postProcessing", "waveGauges", "0", "height.dat"))
+    gNames, gRows = cc.readColumns(os.path.join(case, "postProcessing", "waveGauges", "0", "height.dat"))
     t = [r[0] for r in gRows]
     period = 2 * math.pi / omega
     rampTime = cc.dictScalar(os.path.join(case, "constant", "dynamicMeshDict"),

@@ -28,26 +28,12 @@ VOLUME_TOL = 0.005
 DENSITY_TOL = 0.01
 
 
-def readColumns(path):
-    """(column names of the last '#' header line with tabs, rows of floats; 'nan' parsed as NaN)."""
-    names, rows = [], []
-    for line in open(path):
-        if line.startswith("#"):
-            if "\t" in line:
-                names = [re.sub(r"\s*\[.*\]$", "", c.strip()) for c in line[1:].split("\t") if c.strip()]
-            continue
-        parts = line.split()
-        if parts:
-            rows.append([float(v) for v in parts])
-    return names, rows
-
-
 def main():
     case = sys.argv[1]
     wall = float(sys.argv[2]) if len(sys.argv) > 2 else float("nan")
     ok = True
 
-    names, rows = readColumns(os.path.join(case, "postProcessing", "liquid", "0", "liquidState.dat"))
+    names, rows = cc.readColumns(os.path.join(case, "postProcessing", "liquid", "0", "liquidState.dat"))
     iOut, iN = names.index("nOutside"), names.index("nFluid")
     iV, iRho = names.index("volume"), names.index("densityError")
     tEnd = rows[-1][0] if rows else float("nan")
