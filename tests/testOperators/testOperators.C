@@ -270,19 +270,20 @@ static void densityTest(const spaceInfo& sp, const word& tag)
 
 
 //- Spray: a surface particle of a lattice block gets the linear fit, a
-//  droplet of three particles (fewer neighbours than minLinearFitNeighbours)
-//  none, unless the threshold is lowered to the fit's unknowns
+//  droplet of nDims + 1 particles (fewer neighbours than
+//  minLinearFitNeighbours) none, unless the threshold is lowered to the
+//  fit's unknowns
 static void sprayTest(const spaceInfo& sp, const word& tag)
 {
     const scalar L0 = 0.01;
     const scalar re = 2.1*L0;
     spaceInfo s(sp); s.L0 = L0;
-    particleSet ps = makeSet(s, s.twoD() ? 10 : 6, L0, 0.0, re, 3);
+    const label nSide = s.twoD() ? 10 : 6;
+    particleSet ps = makeSet(s, nSide, L0, 0.0, re, 3);
     const label nBlock = ps.x.size();
 
     // Droplet far from the block: a corner of nDims + 1 particles, each
     // with nDims neighbours (the linear fit determined, nothing to spare)
-    const label nSide = s.twoD() ? 10 : 6;
     const vector o(1, 1, 1);
     ps.x.append(o);
     for (direction c = 0; c < 3; ++c)
@@ -311,8 +312,10 @@ static void sprayTest(const spaceInfo& sp, const word& tag)
     for (label i = nBlock; i < ps.x.size(); ++i) isFree[i] = true;
     if (iSurf >= 0) isFree[iSurf] = true;
 
-    // A linear field: the fit reproduces it exactly where it is made
-    vector b(Zero); b[s.c0] = 2.0; b[s.c1] = -3.0; if (!s.twoD()) b.z() = 5.0;
+    // A linear field with every in-space component: the fit reproduces it
+    // exactly where it is made
+    vector b(2.0, -3.0, 5.0);
+    if (s.twoD()) b[s.normal] = 0;
     scalarField f(ps.x.size());
     forAll(f, i) f[i] = b & ps.x[i];
 
