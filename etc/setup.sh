@@ -12,6 +12,11 @@
 #         package of the same version (headers + wmake are not in the binary
 #         package), unpacked into the git-ignored folder ThirdParty/.
 #       - Eigen and SuiteSparse headers.
+#       - Debian's python3-matplotlib for the figures (bin/cpmPlot, run by the
+#         tutorials' Allrun scripts); checked on every call, also on a
+#         machine set up before, since the checks below return early. A
+#         failed installation is only a warning: the figures are then
+#         skipped with a note.
 #     Idempotent: a second call only checks and returns within a second.
 #
 # Usage
@@ -61,6 +66,23 @@ then
             exit 1
         fi
         rm -f "$pvLog"
+    fi
+fi
+
+# matplotlib for the figures (Debian's: the scripts run /usr/bin/python3, since a
+# python3 first on PATH, e.g. pyenv's, does not see Debian's packages)
+if ! dpkg-query -W -f='${Status}' python3-matplotlib 2>/dev/null | grep -q "install ok installed"
+then
+    mplRoot=(); [ "$(id -u)" = 0 ] || mplRoot=(sudo)
+    mplLog="$(mktemp /tmp/cpmSetupMatplotlib.XXXXXX)"
+    say "installing python3-matplotlib (for the figures)"
+    if { "${mplRoot[@]}" apt-get update -qq \
+         && DEBIAN_FRONTEND=noninteractive "${mplRoot[@]}" \
+            apt-get install -y -qq python3-matplotlib; } > "$mplLog" 2>&1
+    then
+        rm -f "$mplLog"
+    else
+        say "warning: installing python3-matplotlib failed (log $mplLog): no figures"
     fi
 fi
 

@@ -23,12 +23,14 @@ Description
     from the cloud of the latest time folder.
 
     On numerical trouble the run writes the current state and exits with
-    status 1.
+    status 1. At each write time the log gives the wall time spent and an
+    estimate of the wall time left (at the mean rate of the run so far).
 
 \*---------------------------------------------------------------------------*/
 
 #include "argList.H"
 #include "Time.H"
+#include <chrono>
 
 using namespace Foam;
 #include "cpmSolver.H"
@@ -49,6 +51,9 @@ int main(int argc, char *argv[])
     cpm::cpmSolver cpm(runTime);
 
     Info<< "\nStarting time loop\n" << endl;
+
+    const auto wallStart = std::chrono::steady_clock::now();
+    const scalar simStart = runTime.value();
 
     while (runTime.run())
     {
@@ -71,7 +76,25 @@ int main(int argc, char *argv[])
             UPstream::exit(1);
         }
 
-        runTime.write();
+        if (runTime.write())
+        {
+            const scalar wall = std::chrono::duration<double>
+            (
+                std::chrono::steady_clock::now() - wallStart
+            ).count();
+            const scalar done = runTime.value() - simStart;
+            const scalar left = runTime.endTime().value() - runTime.value();
+            Info<< "cpmSloshFoam: wrote time " << runTime.timeName()
+                << ", wall time " << label(wall + 0.5) << " s";
+            if (done > 0)
+            {
+                Info<< ", estimated wall time left "
+                    << label(wall/done*max(left, scalar(0)) + 0.5) << " s ("
+                    << label(100*done/(done + max(left, scalar(0))) + 0.5)
+                    << " % of the run done)";
+            }
+            Info<< nl;
+        }
 
         runTime.printExecutionTime(Info);
     }

@@ -41,6 +41,7 @@ Usage
 #include "passiveParticleCloud.H"
 #include "cpmCloudFields.H"
 #include "tankOutlineMesh.H"
+#include "cpmTestHarness.H"
 
 #include <fstream>
 #include <sstream>
@@ -48,28 +49,9 @@ Usage
 #include <unistd.h>
 
 using namespace Foam;
+using namespace Foam::cpm::test;
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
-
-static int nFail = 0;
-
-static void report(bool ok, const std::string& what, const std::string& figs)
-{
-    std::cout << (ok ? "PASS: " : "FAIL: ") << what << " (" << figs << ")"
-        << std::endl;
-    if (!ok) ++nFail;
-}
-
-template<class... Args>
-static std::string figs(Args&&... args)
-{
-    std::ostringstream os;
-    os.precision(4);
-    using expand = int[];
-    (void)expand{0, (os << args, 0)...};
-    return os.str();
-}
-
 
 static const label N = 1000;
 static const point tankMin(0, 0, 0);
@@ -230,7 +212,7 @@ static void testFormat(const fileName& dir, const word& format)
         tank.write(runTime);
 
         cpm::cpmCloudFields cloud(runTime, IOobject::READ_IF_PRESENT);
-        report
+        check
         (
             !cloud.wasRead() && cloud.size() == 0,
             tag + "READ_IF_PRESENT without files gives an empty cloud",
@@ -248,7 +230,7 @@ static void testFormat(const fileName& dir, const word& format)
         // Error path: inconsistent sizes must not be written
         cloud.U().setSize(N - 1);
         const bool stopped = fails([&]{ runTime.writeNow(); });
-        report
+        check
         (
             stopped && !isDir(dir/"0.3"),
             tag + "write with a field of wrong size stops with FatalError",
@@ -264,7 +246,7 @@ static void testFormat(const fileName& dir, const word& format)
         {
             nFound += isFile(cloudDir1/f) + isFile(cloudDir2/f);
         }
-        report
+        check
         (
             nFound == 12 && !isFile(dir/"0"/"lagrangian"/"cpmCloud"/"positions")
          && !isFile(cloudDir1/"cpmCloudFields"),
@@ -294,7 +276,7 @@ static void testFormat(const fileName& dir, const word& format)
             const bool ok = io.readHeader(is);
             const word cls = io.headerClassName();
             const word fmt = word(IOstreamOption::formatNames[is.format()]);
-            report
+            check
             (
                 ok && cls == "Cloud<passiveParticle>" && io.name() == "positions"
              && fmt == format,
@@ -315,7 +297,7 @@ static void testFormat(const fileName& dir, const word& format)
             const scalar dr = maxRelDiff(ref.rho(), c.rho());
             const label dk = nDiff(ref.kind(), c.kind());
             const label df = nDiff(ref.freeSurface(), c.freeSurface());
-            report
+            check
             (
                 c.wasRead() && c.size() == N && dx <= tol && dU <= tol
              && dp <= tol && dr <= tol && dk == 0 && df == 0,
@@ -347,7 +329,7 @@ static void testFormat(const fileName& dir, const word& format)
         const scalar Vbox = cmptProduct(tankMax - tankMin);
         const polyBoundaryMesh& pbm = mesh.boundaryMesh();
         const bool meshBad = mesh.checkMesh(false);
-        report
+        check
         (
             mesh.nCells() == 1 && mesh.nFaces() == 6 && mesh.nPoints() == 8
          && mesh.nInternalFaces() == 0 && pbm.size() == 1
@@ -391,7 +373,7 @@ static void testFormat(const fileName& dir, const word& format)
             }
             const scalar d = maxRelDiff(ref.positions(), x);
             const scalar tolFoam = max(tol, 1e-12);
-            report
+            check
             (
                 foamReads.size() == N && nIn == N && d <= tolFoam,
                 tag + "OpenFOAM's passiveParticleCloud reads our positions",
@@ -428,7 +410,7 @@ static void testFormat(const fileName& dir, const word& format)
             );
             const scalar d = maxRelDiff(ref.positions(), ours.positions());
             const scalar tolFoam = max(tol, 1e-12);
-            report
+            check
             (
                 isFile(foamFile) && ours.size() == N && d <= tolFoam,
                 tag + "cpmPositions reads the positions OpenFOAM writes",
@@ -444,7 +426,7 @@ static void testFormat(const fileName& dir, const word& format)
                         -1, why);
                 const bool okFoam =
                     checkBinaryLayout(foamFile, ours.positions(), 0, whyFoam);
-                report
+                check
                 (
                     okOurs && okFoam,
                     tag + "binary layout '(' 3 doubles + int32 ')' per"
@@ -475,7 +457,7 @@ static void testFormat(const fileName& dir, const word& format)
         );
         const vectorField expected(tank.points() + shift);
         const scalar d = maxRelDiff(expected, mesh.points());
-        report
+        check
         (
             mesh.pointsInstance() == "0.2" && d < 1e-15
          && mag(mesh.cellVolumes()[0] - tank.volume()) < 1e-12,
@@ -497,7 +479,7 @@ static void testShapes()
     const boundBox bb(t2.points(), false);
     const scalar V = (tankMax.x() - tankMin.x())*(tankMax.z() - tankMin.z())
         *thickness;
-    report
+    check
     (
         mag(t2.volume() - V) < 1e-15 && bb.min().y() == -0.5*thickness
      && bb.max().y() == 0.5*thickness && bb.min().x() == tankMin.x()
@@ -534,7 +516,7 @@ static void testShapes()
         }
         const cpm::tankOutlineMesh prism(p, f);
         const scalar V = (1*0.6 - c*c)*0.5;
-        report
+        check
         (
             mag(prism.volume() - V) < 1e-12,
             "chamfered prismatic tank accepted, volume",
@@ -552,7 +534,7 @@ static void testShapes()
     const bool f1 = fails([&]{ cpm::tankOutlineMesh t(b.points(), inside); });
     const bool f2 = fails([&]{ cpm::tankOutlineMesh t(b.points(), open); });
     const bool f3 = fails([&]{ cpm::tankOutlineMesh t(b.points(), mixed); });
-    report
+    check
     (
         f1 && f2 && f3,
         "tank outline rejects inside-out, open and mixed-orientation faces",
@@ -595,7 +577,7 @@ int main(int argc, char* argv[])
         Info<< "cases left in " << root << "/{ascii,binary}" << endl;
     }
 
-    return nFail ? 1 : 0;
+    return exitStatus();
 }
 
 

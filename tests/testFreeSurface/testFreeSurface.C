@@ -32,6 +32,7 @@ Description
 #include "tankSolid.H"
 #include "IOstreams.H"
 #include "OStringStream.H"
+#include "cpmTestHarness.H"
 
 #include <chrono>
 #include <random>
@@ -45,19 +46,9 @@ Description
 
 using namespace Foam;
 using namespace Foam::cpm;
+using namespace Foam::cpm::test;
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
-
-static int nFail = 0;
-
-static void report(bool ok, const std::string& what, const std::string& figs)
-{
-    std::printf("%s: %s (%s)\n", ok ? "PASS" : "FAIL", what.c_str(),
-        figs.c_str());
-    std::fflush(stdout);
-    if (!ok) ++nFail;
-}
-
 
 // A particle set on an integer lattice with the known surface data
 struct particleSet
@@ -206,7 +197,7 @@ static outcome run
     neighbourList nbr;
     if (cll.build(s.x, 2.1*space.L0, nbr) != -1)
     {
-        report(false, "neighbour search", "far particle");
+        check(false, "neighbour search", "far particle");
     }
 
     outcome o;
@@ -258,7 +249,7 @@ static outcome run
 }
 
 
-static std::string figs(const outcome& o)
+static std::string figures(const outcome& o)
 {
     char buf[512];
     std::snprintf(buf, sizeof(buf),
@@ -341,7 +332,7 @@ static void shapeChecks
     {
         if (requireAll)
         {
-            report(ok, T + ": " + what, f);
+            test::check(ok, T + ": " + what, f);
         }
         else
         {
@@ -366,7 +357,7 @@ static void shapeChecks
         };
         particleSet s = makeSet(sp, -1, N, in, noWall, dep, 0, 0, origin);
         outcome o = run(s, sp, *m);
-        check(surfaceOk(o), "3D block 12^3", figs(o));
+        check(surfaceOk(o), "3D block 12^3", figures(o));
 
         for (unsigned seed = 1; seed <= 3; ++seed)
         {
@@ -375,7 +366,7 @@ static void shapeChecks
             outcome oj = run(sj, sp, *m);
             check(surfaceOk(oj),
                 "3D block 12^3 jittered 0.1 L0 seed " + std::to_string(seed),
-                figs(oj));
+                figures(oj));
         }
     }
 
@@ -394,7 +385,7 @@ static void shapeChecks
         };
         particleSet s = makeSet(sp, -9, 9, in, noWall, dep, 0, 0, origin);
         outcome o = run(s, sp, *m);
-        check(surfaceOk(o), "3D sphere R = 8 L0", figs(o));
+        check(surfaceOk(o), "3D sphere R = 8 L0", figures(o));
     }
 
     // 2D square 20x20 and its jittered version
@@ -412,11 +403,11 @@ static void shapeChecks
         };
         particleSet s = makeSet(sp, -1, N, in, noWall, dep, 0, 0, origin);
         outcome o = run(s, sp, *m);
-        check(surfaceOk(o), "2D square 20x20", figs(o));
+        check(surfaceOk(o), "2D square 20x20", figures(o));
 
         particleSet sj = makeSet(sp, -1, N, in, noWall, dep, 0.1, 7, origin);
         outcome oj = run(sj, sp, *m);
-        check(surfaceOk(oj), "2D square 20x20 jittered 0.1 L0", figs(oj));
+        check(surfaceOk(oj), "2D square 20x20 jittered 0.1 L0", figures(oj));
     }
 
     // 2D disc |n| <= 10
@@ -434,7 +425,7 @@ static void shapeChecks
         };
         particleSet s = makeSet(sp, -11, 11, in, noWall, dep, 0, 0, origin);
         outcome o = run(s, sp, *m);
-        check(surfaceOk(o), "2D disc R = 10 L0", figs(o));
+        check(surfaceOk(o), "2D disc R = 10 L0", figures(o));
     }
 
     // 3D block 12x12x8 on a floor of 2 wall layers reaching 2 L0 beyond it
@@ -614,7 +605,7 @@ static void contactLineChecks()
             " spheres %d", int(solidFree[contact]),
             int(sphereFree[contact]), int(noWallsFree[contact]),
             nBesideFlagged, besideWall.size(), nWallFlagged, nDiff);
-        report
+        check
         (
             solidFree[contact] && nBesideFlagged == 0 && nWallFlagged == 0
          && nDiff == 0 && noWallsFree[contact] == sphereFree[contact]
@@ -662,7 +653,7 @@ int main()
             2*std::sin(11.25*M_PI/180)*std::sin(22.5*M_PI/180));
         const scalar expSep =
             2*std::sin(11.25*M_PI/180)*std::sin(22.5*M_PI/180);
-        report(sm.nPoints() == 114 && maxUnitErr < 1e-12
+        check(sm.nPoints() == 114 && maxUnitErr < 1e-12
             && mag(minSep - expSep) < 1e-9,
             "3D spoke directions", buf);
         std::printf("      %s\n", infoLine(*m).c_str());
@@ -679,7 +670,7 @@ int main()
         std::snprintf(buf, sizeof(buf),
             "%d points (expected 16), max |normal component| = %.2g",
             sm2.nPoints(), maxNormal);
-        report(sm2.nPoints() == 16 && maxNormal == 0, "2D spoke directions",
+        check(sm2.nPoints() == 16 && maxNormal == 0, "2D spoke directions",
             buf);
         std::printf("      %s\n", infoLine(*m2).c_str());
 
@@ -692,7 +683,7 @@ int main()
         std::snprintf(buf, sizeof(buf),
             "n0 = %d in 3D (expected 6+12+8+6 = 32), %d in 2D (expected"
             " 4+4+4 = 12)", n3.n0(), n2.n0());
-        report(n3.n0() == 32 && n2.n0() == 12,
+        check(n3.n0() == 32 && n2.n0() == 12,
             "numberDensity lattice count at 2.1 L0", buf);
         std::printf("      %s\n", infoLine(*nd3).c_str());
     }
@@ -722,7 +713,7 @@ int main()
             && msg.find("numberDensity") != std::string::npos;
         std::string m1(msg);
         for (char& c : m1) if (c == '\n') c = ' ';
-        report(ok, "unknown type: FatalIOError listing the valid types",
+        check(ok, "unknown type: FatalIOError listing the valid types",
             "message: " + m1);
 
         msg.clear();
@@ -736,7 +727,7 @@ int main()
         {
             msg = e.message();
         }
-        report(msg.find("'alpha'") != std::string::npos,
+        check(msg.find("'alpha'") != std::string::npos,
             "spoke alpha = 0: FatalIOError naming 'alpha'",
             "message: " + msg);
 
@@ -756,7 +747,7 @@ int main()
             {
                 msg = e.message();
             }
-            report(msg.find(std::string("'") + b[0] + "'")
+            check(msg.find(std::string("'") + b[0] + "'")
                 != std::string::npos,
                 std::string("spoke ") + b[0] + " = " + b[1]
               + ": FatalIOError naming it", "message: " + msg);
@@ -773,7 +764,7 @@ int main()
         {
             msg = e.message();
         }
-        report(msg.find("'wallCover'") != std::string::npos
+        check(msg.find("'wallCover'") != std::string::npos
             && msg.find("solid") != std::string::npos
             && msg.find("spheres") != std::string::npos,
             "spoke wallCover sometimes: FatalIOError naming it and the"
@@ -790,14 +781,14 @@ int main()
         {
             msg = e.message();
         }
-        report(msg.find("'beta'") != std::string::npos,
+        check(msg.find("'beta'") != std::string::npos,
             "numberDensity beta = 1.5: FatalIOError naming 'beta'",
             "message: " + msg);
     }
 
-    std::printf("%s: %d check(s) failed\n", nFail ? "FAILED" : "ALL PASSED",
-        nFail);
-    return nFail ? 1 : 0;
+    std::printf("%s: %d check(s) failed\n",
+        nFailed() ? "FAILED" : "ALL PASSED", nFailed());
+    return exitStatus();
 }
 
 

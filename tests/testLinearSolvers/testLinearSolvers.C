@@ -39,6 +39,7 @@ Description
 #include "IOstreams.H"
 #include "OStringStream.H"
 #include "IStringStream.H"
+#include "cpmTestHarness.H"
 
 #include <chrono>
 #include <random>
@@ -51,26 +52,9 @@ Description
 
 using namespace Foam;
 using namespace Foam::cpm;
+using namespace Foam::cpm::test;
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
-
-static int nFail = 0;
-
-static void report(bool ok, const std::string& what, const std::string& figs)
-{
-    std::printf("%s: %s (%s)\n", ok ? "PASS" : "FAIL", what.c_str(),
-        figs.c_str());
-    std::fflush(stdout);
-    if (!ok) ++nFail;
-}
-
-static std::string fmt(const char* f, double a)
-{
-    char buf[64];
-    std::snprintf(buf, sizeof(buf), f, a);
-    return buf;
-}
-
 
 struct triplet
 {
@@ -284,7 +268,7 @@ static void solveChecks
          && err < 1e-6
          && perf.nIterations() >= 1;
 
-        report
+        check
         (
             ok,
             sysName + " " + c.name,
@@ -354,7 +338,7 @@ int main()
             eA = max(eA, mag(y[i] - yRef[i]));
             eR = max(eR, mag(r[i] - (b[i] - yRef[i])));
         }
-        report
+        check
         (
             sorted && diagOk && A.nnz() == label(t.size())
          && eA < 1e-13 && eR < 1e-13,
@@ -368,7 +352,7 @@ int main()
         const label capBefore = A.cols().capacity();
         std::vector<triplet> t2{{0, 0, 2.0}, {0, 1, -1.0}, {1, 1, 2.0}};
         assemble(2, t2, A);
-        report
+        check
         (
             A.n() == 2 && A.nnz() == 3 && A.cols().capacity() == capBefore,
             "cpmSparseMatrix re-assembly keeps its storage",
@@ -395,7 +379,7 @@ int main()
         {
             msg2 = err.message();
         }
-        report
+        check
         (
             msg1.find("Row 1") != std::string::npos
          && msg1.find("no diagonal") != std::string::npos
@@ -424,7 +408,7 @@ int main()
         d.set("tolerance", 1e-12);
         const solverPerformance perf =
             cpmLinearSolver::New("p", d)->solve(A, x, b);
-        report
+        check
         (
             perf.converged() && perf.nIterations() == 1
          && relError(x, xe) < 1e-12,
@@ -471,7 +455,7 @@ int main()
          && msg.find("direct") != std::string::npos;
         std::string one(msg);
         std::replace(one.begin(), one.end(), '\n', ' ');
-        report(ok, "unknown solver: FatalIOError listing the solvers",
+        check(ok, "unknown solver: FatalIOError listing the solvers",
             "'" + one + "'");
     }
     {
@@ -490,7 +474,7 @@ int main()
          && msg.find("none") != std::string::npos;
         std::string one(msg);
         std::replace(one.begin(), one.end(), '\n', ' ');
-        report(ok, "unknown preconditioner: FatalIOError listing them",
+        check(ok, "unknown preconditioner: FatalIOError listing them",
             "'" + one + "'");
     }
     {
@@ -517,7 +501,7 @@ int main()
             }
             std::string one(msg);
             std::replace(one.begin(), one.end(), '\n', ' ');
-            report
+            check
             (
                 msg.find(e.first) != std::string::npos,
                 "invalid '" + e.first + " " + e.second
@@ -533,7 +517,7 @@ int main()
         scalarField x(A2.n(), 0.0), b(A2.n(), 0.0);
         const solverPerformance perf =
             cpmLinearSolver::New("p", solverDict(s, "ILU0"))->solve(A2, x, b);
-        report
+        check
         (
             perf.converged() && perf.nIterations() == 0
          && perf.finalResidual() == 0 && max(mag(x)) == 0,
@@ -549,7 +533,7 @@ int main()
         const solverPerformance perf =
             cpmLinearSolver::New("p", solverDict("GMRES", "ILU0"))
             ->solve(A2, x, b);
-        report
+        check
         (
             perf.converged() && mag(perf.initialResidual() - 1) < 1e-12
          && max(mag(x)) < 1e-8*max(mag(xe2)),
@@ -580,7 +564,7 @@ int main()
          && line.find("GMRES:  Solving for p, Initial residual = 1,") == 0
          && perf.nIterations() > 0;
         line.erase(std::remove(line.begin(), line.end(), '\n'), line.end());
-        report(ok, "solverPerformance print format", "'" + line + "'");
+        check(ok, "solverPerformance print format", "'" + line + "'");
     }
 
     // ---- maxIter reached: not converged, no FatalError
@@ -599,7 +583,7 @@ int main()
         {
             threw = true;
         }
-        report
+        check
         (
             !threw && !perf.converged() && perf.nIterations() == 5
          && perf.finalResidual() > 1e-10
@@ -626,7 +610,7 @@ int main()
         {
             threw = true;
         }
-        report
+        check
         (
             !threw && !perf.converged() && perf.nIterations() == 0,
             s + ": NaN in b returns at once as not converged",
@@ -642,7 +626,7 @@ int main()
         solverPerformance perf =
             cpmLinearSolver::New("p", solverDict("GMRES", "none"))
             ->solve(A, x, b2);
-        report
+        check
         (
             !perf.converged() && perf.nIterations() <= 1,
             "GMRES: NaN in A returns as not converged",
@@ -659,7 +643,7 @@ int main()
         const solverPerformance perf =
             cpmLinearSolver::New("p", d)->solve(A3, x, b3);
         const scalar ratio = perf.finalResidual()/perf.initialResidual();
-        report
+        check
         (
             perf.converged() && ratio < 1e-3 && ratio > 1e-9,
             "BiCGStab: relTol 1e-3",
@@ -692,7 +676,7 @@ int main()
         const solverPerformance p2 = s->solve(B, xB, bB);
         const scalar e2 = relError(xB, xeB);
 
-        report
+        check
         (
             p1.converged() && p2.converged() && e1 < 1e-6 && e2 < 1e-6,
             std::string(c.name) + ": re-used on new values, then new pattern",
@@ -702,8 +686,8 @@ int main()
         );
     }
 
-    std::printf("%s\n", nFail ? "FAILED" : "ALL PASSED");
-    return nFail ? 1 : 0;
+    std::printf("%s\n", nFailed() ? "FAILED" : "ALL PASSED");
+    return exitStatus();
 }
 
 

@@ -25,24 +25,11 @@ Description
 #include "Random.H"
 #include "IOstreams.H"
 #include "clock.H"
+#include "cpmTestHarness.H"
 
 using namespace Foam;
 using namespace Foam::cpm;
-
-static label nFailed = 0;
-
-static void check(const bool ok, const std::string& what, const std::string& figures)
-{
-    Info<< (ok ? "PASS: " : "FAIL: ") << what.c_str() << " (" << figures.c_str() << ")" << nl;
-    if (!ok) ++nFailed;
-}
-
-static std::string fmt(const char* f, double a, double b = 0, double c = 0)
-{
-    char buf[256];
-    snprintf(buf, sizeof buf, f, a, b, c);
-    return buf;
-}
+using namespace Foam::cpm::test;
 
 struct particleSet
 {
@@ -371,6 +358,5 @@ int main(int argc, char* argv[])
     sprayTest(s3, "3D");
     sprayTest(s2, "2D");
 
-    Info<< "testOperators: " << nFailed << " failed" << endl;
-    return nFailed ? 1 : 0;
+    return summary("testOperators");
 }

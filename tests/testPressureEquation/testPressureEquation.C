@@ -24,24 +24,11 @@ Description
 #include "mathematicalConstants.H"
 #include "Random.H"
 #include "IOstreams.H"
+#include "cpmTestHarness.H"
 
 using namespace Foam;
 using namespace Foam::cpm;
-
-static label nFailed = 0;
-
-static void check(const bool ok, const std::string& what, const std::string& fig)
-{
-    Info<< (ok ? "PASS: " : "FAIL: ") << what.c_str() << " (" << fig.c_str() << ")" << nl;
-    if (!ok) ++nFailed;
-}
-
-static std::string fmt(const char* f, double a, double b = 0, double c = 0, double d = 0)
-{
-    char buf[256];
-    snprintf(buf, sizeof buf, f, a, b, c, d);
-    return buf;
-}
+using namespace Foam::cpm::test;
 
 static autoPtr<cpmLinearSolver> gmres()
 {
@@ -108,8 +95,8 @@ static scalar manufactured(const spaceInfo& sp0, const label n, label& nRows)
     scalarField source(N);
     forAll(x, i) source[i] = lapFactor*pEx(x[i]);
 
-    pressureEquation ppe(s);
-    ppe.assemble(x, kind, isFree, nbr, ops, w, source, 1000, Zero, vectorField(N, Zero));
+    pressureEquation ppe(s, pressureEquation::wallExtrapolation::wallAcceleration);
+    ppe.assemble(x, kind, isFree, nbr, ops, w, source, 1000, Zero, vectorField(N, Zero), vectorField());
     nRows = ppe.nRows();
 
     scalarField p(N, Zero);
@@ -179,8 +166,8 @@ static void hydrostaticWallTest()
 
     // The hydrostatic field has zero Laplacian: zero source
     scalarField source(N, Zero);
-    pressureEquation ppe(s);
-    ppe.assemble(x, kind, isFree, nbr, ops, w, source, rho0, vector(0, 0, -gz), vectorField(N, Zero));
+    pressureEquation ppe(s, pressureEquation::wallExtrapolation::wallAcceleration);
+    ppe.assemble(x, kind, isFree, nbr, ops, w, source, rho0, vector(0, 0, -gz), vectorField(N, Zero), vectorField());
     scalarField p(N, Zero);
     autoPtr<cpmLinearSolver> solver(gmres());
     solverPerformance perf = ppe.solve(solver(), p);
@@ -200,20 +187,27 @@ static void hydrostaticWallTest()
     );
 }
 
-//- A tank filled to the ceiling: no free-surface particle, so the block is
-//  pinned at its highest fluid particle; the pressure is then hydrostatic
-//  from there and the solve converges
-static void shutInTest()
+//- A tank filled to the ceiling: no free surface particle, so the block is
+//  pinned at its highest fluid particle against gravity (g along -ax); the
+//  pressure is then hydrostatic from there and the solve converges
+static void shutInTest(const direction ax)
 {
     spaceInfo s; s.nDims = 3; s.L0 = 0.01;
     const scalar re = 2.1*s.L0, rho0 = 1000, gz = 9.81;
     const label n = 6, h = 8;
+    const direction a1 = (ax + 1) % 3, a2 = (ax + 2) % 3;
+    auto at = [&](label i, label j, label k)
+    {
+        vector v;
+        v[a1] = (i + 0.5)*s.L0; v[a2] = (j + 0.5)*s.L0; v[ax] = (k + 0.5)*s.L0;
+        return v;
+    };
     DynamicList<vector> xs; DynamicList<label> ks;
     for (label k = 0; k < h; ++k)
     for (label j = 0; j < n; ++j)
     for (label i = 0; i < n; ++i)
     {
-        xs.append(vector((i + 0.5)*s.L0, (j + 0.5)*s.L0, (k + 0.5)*s.L0));
+        xs.append(at(i, j, k));
         ks.append(FLUID);
     }
     for (label k = -2; k < h + 2; ++k)
@@ -221,7 +215,7 @@ static void shutInTest()
     for (label i = -2; i < n + 2; ++i)
     {
         if (i >= 0 && i < n && j >= 0 && j < n && k >= 0 && k < h) continue;
-        xs.append(vector((i + 0.5)*s.L0, (j + 0.5)*s.L0, (k + 0.5)*s.L0));
+        xs.append(at(i, j, k));
         ks.append(WALL);
     }
     vectorField x(xs); labelList kind(ks);
@@ -231,9 +225,11 @@ static void shutInTest()
     dictionary d;
     taylorOperators ops(s, re, d); ops.update(x, kind, nbr);
     densityWeight w(re, 3, d);
-    pressureEquation ppe(s);
+    pressureEquation ppe(s, pressureEquation::wallExtrapolation::wallAcceleration);
+    vector g(Zero);
+    g[ax] = -gz;
     ppe.assemble(x, kind, isFree, nbr, ops, w, scalarField(N, Zero), rho0,
-        vector(0, 0, -gz), vectorField(N, Zero));
+        g, vectorField(N, Zero), vectorField());
     scalarField p(N, Zero);
     autoPtr<cpmLinearSolver> solver(gmres());
     solverPerformance perf = ppe.solve(solver(), p);
@@ -241,12 +237,13 @@ static void shutInTest()
     scalar err = 0;
     forAll(x, i)
     {
-        if (kind[i] == FLUID) err = max(err, mag(p[i] - rho0*gz*(zTop - x[i].z())));
+        if (kind[i] == FLUID) err = max(err, mag(p[i] - rho0*gz*(zTop - x[i][ax])));
     }
     check
     (
         ppe.nPinned() == 1 && perf.converged() && err < 1e-6*rho0*gz*zTop,
-        "3D: a tank filled to the ceiling (no free surface) is pinned and solves",
+        std::string("3D: a tank filled to the ceiling (no free surface) is pinned and solves, gravity along -")
+      + vector::componentNames[ax],
         fmt("%g block pinned, converged %g, max err vs hydrostatic from the top %.1e Pa", ppe.nPinned(), perf.converged(), err)
     );
 }
@@ -258,7 +255,7 @@ int main(int argc, char* argv[])
     manufacturedTest(s3, "3D", labelList({8, 12, 16}));
     manufacturedTest(s2, "2D", labelList({16, 32, 64}));
     hydrostaticWallTest();
-    shutInTest();
-    Info<< "testPressureEquation: " << nFailed << " failed" << endl;
-    return nFailed ? 1 : 0;
+    shutInTest(2);
+    shutInTest(0);
+    return summary("testPressureEquation");
 }

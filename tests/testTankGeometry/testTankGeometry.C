@@ -43,6 +43,7 @@ Description
 #include "OSspecific.H"
 #include "Random.H"
 #include "mathematicalConstants.H"
+#include "cpmTestHarness.H"
 
 #include <chrono>
 #include <functional>
@@ -55,8 +56,8 @@ Description
 
 using namespace Foam;
 using namespace Foam::cpm;
+using namespace Foam::cpm::test;
 
-static label nFailed = 0;
 static std::chrono::steady_clock::time_point tSection;
 
 static std::string sectionName;
@@ -75,20 +76,6 @@ static void section(const char* next)
     }
     sectionName = next;
     tSection = t;
-}
-
-static void check(const bool ok, const std::string& what, const std::string& figures)
-{
-    std::printf("%s: %s (%s)\n", ok ? "PASS" : "FAIL", what.c_str(), figures.c_str());
-    std::fflush(stdout);
-    if (!ok) ++nFailed;
-}
-
-static std::string fmt(const char* f, double a = 0, double b = 0, double c = 0, double d = 0)
-{
-    char buf[512];
-    std::snprintf(buf, sizeof buf, f, a, b, c, d);
-    return buf;
 }
 
 static dictionary makeDict(const std::string& s)
@@ -1130,8 +1117,8 @@ int main()
         "INFO: total %.1f s\n",
         std::chrono::duration<double>(std::chrono::steady_clock::now() - tStart).count()
     );
-    std::printf("%s\n", nFailed ? "testTankGeometry: FAILED" : "testTankGeometry: all checks passed");
-    return nFailed ? 1 : 0;
+    std::printf("%s\n", nFailed() ? "testTankGeometry: FAILED" : "testTankGeometry: all checks passed");
+    return exitStatus();
 }
 
 

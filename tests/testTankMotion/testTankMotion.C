@@ -41,26 +41,13 @@ Description
 #include "Tuple2.H"
 #include "Vector2D.H"
 #include "unitConversion.H"
+#include "cpmTestHarness.H"
 #include <functional>
 #include <cmath>
 
 using namespace Foam;
 using namespace Foam::constant::mathematical;
-
-static label nFailed = 0;
-
-static void check(const bool ok, const std::string& what, const std::string& figures)
-{
-    Info<< (ok ? "PASS: " : "FAIL: ") << what.c_str() << " (" << figures.c_str() << ")" << nl;
-    if (!ok) ++nFailed;
-}
-
-static std::string fmt(const char* f, double a, double b = 0, double c = 0, double d = 0)
-{
-    char buf[512];
-    snprintf(buf, sizeof buf, f, a, b, c, d);
-    return buf;
-}
+using namespace Foam::cpm::test;
 
 static std::string timesString(const List<scalar>& times)
 {
@@ -1122,8 +1109,8 @@ int main(int argc, char *argv[])
 
     rmDir(root, true);
 
-    Info<< nl << (nFailed ? "FAILED: " : "All passed") << (nFailed ? Foam::name(nFailed) + " check(s)" : word()) << nl;
-    return nFailed ? 1 : 0;
+    Info<< nl << (nFailed() ? "FAILED: " : "All passed") << (nFailed() ? Foam::name(nFailed()) + " check(s)" : word()) << nl;
+    return exitStatus();
 }
 
 

@@ -9,6 +9,22 @@ License
 #include "cpmTypes.H"
 #include "IOstreams.H"
 
+// * * * * * * * * * * * * * * * Local Data  * * * * * * * * * * * * * * * * //
+
+namespace
+{
+
+// The planeNormal names (spaceInfo is a plain struct in the header)
+const Foam::Enum<Foam::vector::components> planeNormalNames
+({
+    { Foam::vector::X, "x" },
+    { Foam::vector::Y, "y" },
+    { Foam::vector::Z, "z" },
+});
+
+} // End anonymous namespace
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::cpm::spaceInfo::read(const dictionary& dict)
@@ -24,17 +40,14 @@ void Foam::cpm::spaceInfo::read(const dictionary& dict)
 
     if (nDims == 2)
     {
-        const word n(dict.getOrDefault<word>("planeNormal", "y"));
+        normal = direction
+        (
+            readChoice(planeNormalNames, dict, "planeNormal", vector::Y)
+        );
 
-        if (n == "x") { normal = 0; c0 = 1; c1 = 2; }
-        else if (n == "y") { normal = 1; c0 = 0; c1 = 2; }
-        else if (n == "z") { normal = 2; c0 = 0; c1 = 1; }
-        else
-        {
-            FatalIOErrorInFunction(dict)
-                << "Entry 'planeNormal' is '" << n
-                << "': expected x, y or z" << exit(FatalIOError);
-        }
+        // The two other components, in increasing order
+        c0 = (normal == 0 ? 1 : 0);
+        c1 = (normal == 2 ? 1 : 2);
     }
 }
 

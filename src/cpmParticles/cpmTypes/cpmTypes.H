@@ -13,6 +13,15 @@ Description
     practice); that component of every position and velocity stays constant
     and the operators use only the two in-plane components c0, c1.
 
+Usage
+    spaceInfo::read(), from constant/cpmProperties:
+    \table
+        Property    | Description                          | Required | Default
+        dimensions  | 2 or 3                               | yes      |
+        planeNormal | 2D only: the constant axis, x, y or z | no      | y
+    \endtable
+    (L0, the entry spacing, is set by the solver.)
+
 SourceFiles
     cpmTypes.C
 
@@ -24,6 +33,7 @@ SourceFiles
 #include "vector.H"
 #include "label.H"
 #include "dictionary.H"
+#include "Enum.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -82,6 +92,62 @@ struct spaceInfo
         return v;
     }
 };
+
+
+//- Entry key of dict, one of names (deflt when the entry is absent). A
+//  name not in the list is a FatalIOError naming the entry and the choices
+//  (Enum's own error does not name the entry)
+template<class EnumType>
+EnumType readChoice
+(
+    const Enum<EnumType>& names,
+    const dictionary& dict,
+    const word& key,
+    const EnumType deflt
+)
+{
+    const entry* ePtr = dict.findEntry(key, keyType::LITERAL);
+    if (!ePtr)
+    {
+        return deflt;
+    }
+    const word name(ePtr->get<word>());
+    if (!names.found(name))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' is '" << name << "': expected one of";
+        for (const word& w : names.toc())
+        {
+            FatalIOError<< ' ' << w;
+        }
+        FatalIOError<< exit(FatalIOError);
+    }
+    return names.get(name);
+}
+
+
+//- As above, for a required entry
+template<class EnumType>
+EnumType readChoice
+(
+    const Enum<EnumType>& names,
+    const dictionary& dict,
+    const word& key
+)
+{
+    const word name(dict.get<word>(key));
+    if (!names.found(name))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' is '" << name << "': expected one of";
+        for (const word& w : names.toc())
+        {
+            FatalIOError<< ' ' << w;
+        }
+        FatalIOError<< exit(FatalIOError);
+    }
+    return names.get(name);
+}
 
 
 } // End namespace cpm

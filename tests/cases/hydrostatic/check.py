@@ -7,6 +7,8 @@ Usage: check.py <caseDir> <endTime>
    the free-surface particle centres, half a spacing below d, so this error contains rho g L0/2 (the test
    case has d = 30 L0: 1.67 %). The error against the level zs of the top particles is printed too.
    Also: |zs - d| <= L0 (the surface stays where the fluid box put it).
+   "Up" and the depth are along -g, which must be along a coordinate axis (the sideways variant of the
+   test has g along -x).
 2. Rest: max |x(t_last) - x(t_first)| over all particles <= 0.1 L0 (the cloud keeps particle order;
    t_first is the earliest write, 0 if the solver writes the initial state).
 3. Walls: no fluid particle outside the tank box (inner wall faces) at any write time.
@@ -23,13 +25,24 @@ def main():
     endTime = float(sys.argv[2])
     const = os.path.join(case, "constant")
     rho = cc.dictScalar(os.path.join(const, "transportProperties"), "rho")
-    g = math.sqrt(sum(v * v for v in cc.gravity(case)))
+    gv = cc.gravity(case)
+    g = math.sqrt(sum(v * v for v in gv))
+    # the axis of gravity and the sign of up along it
+    ax = max(range(3), key=lambda k: abs(gv[k]))
+    if any(abs(gv[k]) > 1e-9 * g for k in range(3) if k != ax):
+        return cc.check(False, "hydrostatic: gravity along a coordinate axis", "g = %s" % (gv,))
+    s = 1.0 if gv[ax] < 0 else -1.0
     L0 = cc.dictScalar(os.path.join(const, "cpmProperties"), "spacing")
     tankFile = os.path.join(const, "tankProperties")
     tMin = cc.dictVector(tankFile, "tank/min")
     tMax = cc.dictVector(tankFile, "tank/max")
     fMax = cc.dictVector(tankFile, "fluid/max")
-    d = fMax[2] - tMin[2]
+    fMin = cc.dictVector(tankFile, "fluid/min")
+    # height along up of a point; the tank's bottom (along up) is h = 0
+    base = tMin[ax] if s > 0 else tMax[ax]
+    def h(x):
+        return s * (x[ax] - base)
+    d = h(fMax) if s > 0 else h(fMin)
     pScale = rho * g * d
 
     times = cc.cloudTimes(case)
@@ -42,24 +55,25 @@ def main():
     x1, p, kind, fs = c1["positions"], c1["p"], c1["kind"], c1["freeSurface"]
     n = len(x1)
     nFluid = sum(1 for k in kind if k == 0)
-    print("case %s: %d particles (%d fluid, %d wall), L0 = %g, d = %g, rho g d = %g Pa, writes %s .. %s"
-          % (case, n, nFluid, n - nFluid, L0, d, pScale, first, last))
+    print("case %s: %d particles (%d fluid, %d wall), L0 = %g, d = %g, rho g d = %g Pa, writes %s .. %s%s"
+          % (case, n, nFluid, n - nFluid, L0, d, pScale, first, last,
+             "" if (ax, s) == (2, 1.0) else ", up = %s%s" % ("+" if s > 0 else "-", "xyz"[ax])))
 
     # 1. pressure
-    zTop = max(x1[i][2] for i in range(n) if kind[i] == 0)
-    top = [x1[i][2] for i in range(n) if kind[i] == 0 and fs[i] == 1 and x1[i][2] > zTop - 0.5 * L0]
+    zTop = max(h(x1[i]) for i in range(n) if kind[i] == 0)
+    top = [h(x1[i]) for i in range(n) if kind[i] == 0 and fs[i] == 1 and h(x1[i]) > zTop - 0.5 * L0]
     zs = sum(top) / len(top) if top else zTop
     errS = errD = 0.0
     worst = None
     nDeep = 0
     for i in range(n):
-        if kind[i] != 0 or x1[i][2] >= d + tMin[2] - 3 * L0:
+        if kind[i] != 0 or h(x1[i]) >= d - 3 * L0:
             continue
         nDeep += 1
-        e = abs(p[i] - rho * g * (zs - x1[i][2]))
+        e = abs(p[i] - rho * g * (zs - h(x1[i])))
         if e > errS:
             errS, worst = e, i
-        errD = max(errD, abs(p[i] - rho * g * (d + tMin[2] - x1[i][2])))
+        errD = max(errD, abs(p[i] - rho * g * (d - h(x1[i]))))
     okP = nDeep > 0 and errD <= 0.02 * pScale
     ok &= cc.check(
         okP,
@@ -70,9 +84,9 @@ def main():
            None if worst is None else tuple(round(v, 5) for v in x1[worst]),
            p[worst] if worst is not None else float("nan")),
     )
-    okS = abs(zs - (d + tMin[2])) <= L0
+    okS = abs(zs - d) <= L0
     ok &= cc.check(okS, "free-surface level zs within L0 of the nominal depth d",
-                   "zs - d = %.3f L0, %d surface particles in the top layer" % ((zs - d - tMin[2]) / L0, len(top)))
+                   "zs - d = %.3f L0, %d surface particles in the top layer" % ((zs - d) / L0, len(top)))
 
     # 2. rest
     x0 = c0["positions"]

@@ -29,6 +29,13 @@ namespace freeSurfaceModels
 }
 }
 
+const Foam::Enum<Foam::cpm::freeSurfaceModels::spoke::wallCoverType>
+Foam::cpm::freeSurfaceModels::spoke::wallCoverTypeNames
+({
+    { wallCoverType::solid, "solid" },
+    { wallCoverType::spheres, "spheres" },
+});
+
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -151,19 +158,14 @@ Foam::cpm::freeSurfaceModels::spoke::spoke
             << " is constructed" << exit(FatalError);
     }
 
-    const word cover(coeffs_.getOrDefault<word>("wallCover", "solid"));
-    if (cover == "spheres")
-    {
-        wallSpheres_ = true;
-    }
-    else if (cover != "solid")
-    {
-        FatalIOErrorInFunction(coeffs_)
-            << "Entry 'wallCover' is '" << cover
-            << "': expected solid (the walls cover the points behind their"
-            << " faces) or spheres (wall particles cover as fluid ones do)"
-            << exit(FatalIOError);
-    }
+    wallSpheres_ =
+    (
+        readChoice
+        (
+            wallCoverTypeNames, coeffs_, "wallCover", wallCoverType::solid
+        )
+     == wallCoverType::spheres
+    );
     makeDirections();
 }
 

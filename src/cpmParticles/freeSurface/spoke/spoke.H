@@ -12,24 +12,18 @@ Description
     sphere of radius R is put around the fluid particle i and a set of
     points on it is scanned. Circles of longitude are taken at angle
     interval alpha and, on each, points at angle interval beta. If every
-    point lies strictly inside the sphere of radius R of some neighbour
-    (fluid or wall), i is interior; otherwise it is on the free surface.
+    point is covered, i.e. lies strictly inside the sphere of radius R of
+    some neighbour (or in the walls, see wallCover), i is interior;
+    otherwise it is on the free surface.
 
     Walls (wallCover): the paper lets wall particles cover points as fluid
-    ones do ('spheres'). But a wall particle's sphere reaches 1.3 L0 into
-    the tank, so above the liquid it covers the upward points of the
-    fluid particle at the contact line, which is then taken for interior:
-    measured in the 2D forced-sway case, that particle, pressed to 0.05 L0
-    from the moving wall with the wall particles above it covering its
-    top, got a Poisson row with a density one side short (p 17 Pa where
-    the surface has 0) and started the short surface waves that then
-    spread over the tank. With 'solid' (default) wall particles are no
+    ones do ('spheres'). But a wall particle's sphere also reaches into the
+    dry tank above the liquid and hides the contact-line particle, which is
+    then taken for interior. With 'solid' (default) wall particles are no
     coverers; a point not covered by a fluid neighbour is covered if it
-    lies in the walls (behind a wall face: tankSolid, the tank shape's
-    inside test at the tank's current pose), so a particle against a wall
-    below the surface stays interior and the dry wall hides nothing.
-    Without the tank's walls (detect() called without them) the rule is
-    'spheres'.
+    lies in the walls (tankSolid: behind a wall face at the tank's current
+    pose). Without the tank's walls (detect() called without them) the rule
+    is 'spheres'. Measurements: docs/freeSurface.md.
 
     The points are the two poles plus, on each of the ceil(360/alpha)
     meridians, the ceil(180/beta) - 1 points between the poles (so that the
@@ -103,6 +97,16 @@ class spoke
 :
     public freeSurfaceModel
 {
+public:
+
+    //- What covers the points in the walls (wallCover)
+    enum class wallCoverType { solid, spheres };
+
+    static const Enum<wallCoverType> wallCoverTypeNames;
+
+
+private:
+
     // Private Data
 
         //- R / L0

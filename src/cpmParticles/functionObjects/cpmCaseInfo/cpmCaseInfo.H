@@ -8,26 +8,20 @@ Class
     Foam::cpm::cpmCaseInfo
 
 Description
-    What the CPM function objects (cpmProbes, cpmWaveGauges,
-    cpmLiquidState) need to know about the case, read without a mesh from
-    the Time they are given:
+    The CPM function objects' (cpmProbes, cpmWaveGauges, cpmLiquidState)
+    view of the case. Reads nothing of the case itself: the space, L0,
+    r_e, rho0, g (out-of-plane component zeroed in 2D), the tank shape and
+    the particle volume are those of the registered cpmSettings, the
+    solver's own, read and checked once. Adds what only the function
+    objects use:
 
-      - the space (dimensions, planeNormal), L0 = spacing and
-        r_e = influenceRadius L0 from constant/cpmProperties;
-      - rho0 from constant/transportProperties (entry rho, plain or
-        dimensioned) and g from constant/g (its out-of-plane component
-        zeroed in 2D, as the solver does);
-      - the tank shape of constant/tankProperties (optional: only when the
-        file exists), for the inside test and the tank's bounds;
       - the particles: the cpmCloudFields registered to Time as
-        "<cloud>Fields";
+        "<cloud>Fields", and their particleSearch (binned at the current
+        positions once per time step, shared by all function objects);
       - the tank pose: the transformation of the regIOobject "tankMotion"
         (tank-frame points to global ones) at the current time when it is
-        registered, else the identity.
-
-    The dictionaries are read as private, unregistered copies, so that the
-    function objects neither clash with the solver's registered ones nor
-    depend on their lifetime.
+        registered, else the identity;
+      - the liquid fraction alpha of a point.
 
     Particle mass and volume: a particle stands for one cell of the initial
     lattice, volume V0 = L0^3 (3D) or L0^2 (2D, per unit depth), mass
@@ -49,7 +43,16 @@ Description
     fluid fills: 1 in the liquid, also next to a wall or in a corner
     (where the wall particles take a part of the kernel), 0 in the air,
     and 1/2 on a flat free surface half a spacing above the last particle
-    layer. Lone particles and pairs stay below 1/2 (peaks 0.36 and 0.48, 3D).
+    layer. Lone particles and pairs stay below 1/2 (peaks 0.36 and 0.48,
+    3D).
+
+Usage
+    In the function object's dictionary:
+    \table
+        Property | Description                        | Required | Default
+        cloud    | name of the cloud that is sampled  | no       | cpmCloud
+    \endtable
+    The case entries are those of cpmSettings.
 
 SourceFiles
     cpmCaseInfo.C
@@ -59,12 +62,10 @@ SourceFiles
 #ifndef cpm_cpmCaseInfo_H
 #define cpm_cpmCaseInfo_H
 
-#include "cpmTypes.H"
+#include "cpmSettings.H"
 #include "cpmCloudFields.H"
-#include "tankShape.H"
-#include "IOdictionary.H"
+#include "particleSearch.H"
 #include "septernion.H"
-#include "autoPtr.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -81,74 +82,49 @@ class cpmCaseInfo
 {
     // Private Data
 
-        const Time& runTime_;
+        const cpmSettings& settings_;
 
         //- Name of the cloud whose fields are sampled
         word cloudName_;
 
-        spaceInfo space_;
-
-        //- Influence radius [m]
-        scalar re_;
-
-        //- Reference density [kg/m^3]
-        scalar rho0_;
-
-        //- Gravity [m/s^2]
-        vector g_;
-
-        //- Own copy of constant/tankProperties (the tank shape refers to it)
-        autoPtr<IOdictionary> tankDict_;
-
-        autoPtr<tankShape> tank_;
-
         //- Full-lattice number density of the Wendland kernel
         scalar n0_;
-
-
-    // Private Member Functions
-
-        //- Read constant/<name> as an unregistered dictionary
-        autoPtr<IOdictionary> readConstantDict
-        (
-            const word& name,
-            const bool mandatory
-        ) const;
 
 
 public:
 
     // Constructors
 
-        //- Construct from the Time and the function object's dictionary
-        //  (optional entry cloud, default cpmCloud)
+        //- Construct from the Time (its registered cpmSettings, read
+        //  first if there are none) and the function object's dictionary
         cpmCaseInfo(const Time& runTime, const dictionary& foDict);
 
 
     // Member Functions
 
-        const Time& time() const { return runTime_; }
+        const cpmSettings& settings() const { return settings_; }
+
+        const Time& time() const { return settings_.time(); }
 
         const word& cloudName() const { return cloudName_; }
 
-        const spaceInfo& space() const { return space_; }
+        const spaceInfo& space() const { return settings_.space(); }
 
-        scalar L0() const { return space_.L0; }
+        scalar L0() const { return settings_.L0(); }
 
-        scalar re() const { return re_; }
+        scalar re() const { return settings_.re(); }
 
-        scalar rho0() const { return rho0_; }
+        scalar rho0() const { return settings_.rho0(); }
 
-        const vector& g() const { return g_; }
+        const vector& g() const { return settings_.g(); }
 
         //- Lattice volume of one particle: L0^3, or L0^2 in 2D
-        scalar particleVolume() const;
+        scalar particleVolume() const { return settings_.particleVolume(); }
 
         //- rho0 particleVolume()
-        scalar particleMass() const { return rho0_*particleVolume(); }
+        scalar particleMass() const { return rho0()*particleVolume(); }
 
-        //- The tank shape, or nullptr without constant/tankProperties
-        const tankShape* tank() const { return tank_.get(); }
+        const tankShape& tank() const { return settings_.tank(); }
 
         //- Whether the tank pose comes from a registered tankMotion (else
         //  identity)
@@ -160,10 +136,15 @@ public:
         //- The registered cloud, or nullptr if there is none (yet)
         const cpmCloudFields* cloud() const;
 
+        //- The search of the cloud, registered on Time (call its update()
+        //  before a query)
+        particleSearch& search() const;
+
         //- Wendland C2 kernel of the squared distance (0 beyond r_e)
         inline scalar kernel(const scalar r2) const
         {
-            const scalar re2 = re_*re_;
+            const scalar re = settings_.re();
+            const scalar re2 = re*re;
             if (r2 >= re2)
             {
                 return 0;

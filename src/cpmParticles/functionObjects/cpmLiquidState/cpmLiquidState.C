@@ -99,10 +99,7 @@ void Foam::functionObjects::cpmLiquidState::writeFileHeader()
     writeTabbed(os, "densityError [-]");
     writeTabbed(os, "kineticEnergy " + J);
     writeTabbed(os, "nFluid [-]");
-    if (info_.tank())
-    {
-        writeTabbed(os, "nOutside [-]");
-    }
+    writeTabbed(os, "nOutside [-]");
     os  << endl;
 }
 
@@ -183,7 +180,7 @@ bool Foam::functionObjects::cpmLiquidState::execute()
     const scalar m = info_.particleMass();
     const scalar V0 = info_.particleVolume();
     const scalar rho0 = info_.rho0();
-    const cpm::tankShape* tank = info_.tank();
+    const cpm::tankShape& tank = info_.tank();
 
     scalar sx = 0, sy = 0, sz = 0;
     scalar fx = 0, fy = 0, fz = 0;
@@ -220,7 +217,7 @@ bool Foam::functionObjects::cpmLiquidState::execute()
             vol += V0;
         }
 
-        if (tank && !tank->inside(T.invTransformPoint(xi)))
+        if (!tank.inside(T.invTransformPoint(xi)))
         {
             ++nOut;
         }
@@ -246,12 +243,7 @@ bool Foam::functionObjects::cpmLiquidState::execute()
             os  << tab << v.x() << tab << v.y() << tab << v.z();
         }
         os  << tab << vol << tab << densityError << tab << ke
-            << tab << nFluid;
-        if (tank)
-        {
-            os  << tab << nOut;
-        }
-        os  << endl;
+            << tab << nFluid << tab << nOut << endl;
     }
 
     storePrevious(cloud);

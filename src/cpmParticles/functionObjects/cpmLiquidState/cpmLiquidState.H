@@ -47,8 +47,7 @@ Description
       - kineticEnergy: sum_fluid m |U_i|^2/2 (global velocities);
       - nFluid: number of fluid particles;
       - nOutside: fluid particles outside the tank (tank-frame position
-        not inside the tank shape of constant/tankProperties); only when
-        that file exists.
+        not inside the tank shape of constant/tankProperties).
 
 Usage
     \verbatim
@@ -70,6 +69,7 @@ Usage
         cloud    | name of the cloud                    | no  | cpmCloud
     \endtable
     plus the usual function object and writeFile controls (writePrecision).
+    The case (L0, rho0, g, the tank) is the solver's: cpmSettings.
 
 SourceFiles
     cpmLiquidState.C

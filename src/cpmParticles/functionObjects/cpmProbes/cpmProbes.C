@@ -9,8 +9,7 @@ License
 #include "cpmProbes.H"
 #include "IOmanip.H"
 #include "addToRunTimeSelectionTable.H"
-
-#include <Eigen/Dense>
+#include "OStringStream.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -22,33 +21,6 @@ namespace functionObjects
     addToRunTimeSelectionTable(functionObject, cpmProbes, dictionary);
 }
 }
-
-
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
-
-namespace
-{
-
-//- Value c0 of the least-squares fit from the leading m x m block of the
-//  normal matrix; Shepard mean when the block is singular (too few or
-//  collinear particles for a gradient)
-template<int m>
-double fitValue(const Eigen::Matrix4d& M, const Eigen::Vector4d& b)
-{
-    const Eigen::Matrix<double, m, m> A(M.topLeftCorner<m, m>());
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, m, m>> eig
-    (
-        A, Eigen::EigenvaluesOnly
-    );
-    if (eig.eigenvalues()(0) > 1e-8*eig.eigenvalues()(m - 1))
-    {
-        const Eigen::Matrix<double, m, 1> c(A.ldlt().solve(b.head<m>()));
-        return c(0);
-    }
-    return b(0)/M(0, 0);
-}
-
-} // End anonymous namespace
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -89,103 +61,130 @@ Foam::autoPtr<Foam::OFstream> Foam::functionObjects::cpmProbes::openFile
 }
 
 
-Foam::scalar Foam::functionObjects::cpmProbes::sample
+std::string Foam::functionObjects::cpmProbes::probeName
 (
-    const cpm::cpmCloudFields& cloud,
-    const point& x,
-    DynamicList<label>& near,
-    label& nUsed
+    const label probei
 ) const
 {
-    const cpm::spaceInfo& space = info_.space();
-    const vectorField& xp = cloud.positions();
-    const scalarField& p = cloud.p();
-    const labelField& kind = cloud.kind();
-    const label n = xp.size();
-    const scalar re2 = sqr(info_.re());
-    const scalar invL0 = 1/info_.L0();
-
-    // Components of the fit: all three in 3D, the two in-plane ones in 2D
-    const label nc = space.nDims;
-    const direction comp[3] =
+    OStringStream os;
+    os  << "probe " << probei;
+    if (names_.size())
     {
-        space.twoD() ? space.c0 : direction(0),
-        space.twoD() ? space.c1 : direction(1),
-        direction(2)
-    };
+        os  << " (" << names_[probei] << ')';
+    }
+    os  << " at " << locations_[probei];
+    return os.str();
+}
 
-    Eigen::Matrix4d M(Eigen::Matrix4d::Zero());
-    Eigen::Vector4d b(Eigen::Vector4d::Zero());
-    scalar nf = 0, nw = 0;
-    label count = 0;
 
-    // Particles within 2 r_e: those within r_e take part, the others
-    // tell whether a wall particle has fluid neighbours
-    near.clear();
-    for (label j = 0; j < n; ++j)
+void Foam::functionObjects::cpmProbes::setFaces(const dictionary& dict)
+{
+    const label nProbes = locations_.size();
+
+    const bool hasOne = dict.found("diameter", keyType::LITERAL);
+    const bool hasList = dict.found("diameters", keyType::LITERAL);
+    if (hasOne && hasList)
     {
-        if (magSqr(space.project(xp[j] - x)) < 4*re2)
+        FatalIOErrorInFunction(dict)
+            << "Entries 'diameter' and 'diameters' both given: expected one"
+            << " of them (diameter for all probes, or one per probe)"
+            << exit(FatalIOError);
+    }
+    const word key(hasList ? "diameters" : "diameter");
+
+    diameter_.setSize(nProbes, Zero);
+    if (hasList)
+    {
+        diameter_ = dict.get<scalarField>("diameters");
+        if (diameter_.size() != nProbes)
         {
-            near.append(j);
+            FatalIOErrorInFunction(dict)
+                << "Entry 'diameters' has " << diameter_.size()
+                << " values for " << nProbes
+                << " probeLocations: expected one per probe"
+                << exit(FatalIOError);
+        }
+    }
+    else if (hasOne)
+    {
+        diameter_ = dict.get<scalar>("diameter");
+    }
+    forAll(diameter_, probei)
+    {
+        if (!(diameter_[probei] >= 0))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry '" << key << "' is " << diameter_[probei]
+                << " for " << probeName(probei).c_str()
+                << ": expected a sensor diameter >= 0 [m] (0: a point)"
+                << exit(FatalIOError);
+        }
+        if (diameter_[probei] > 0 && !fixedToTank_)
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry '" << key << "' is " << diameter_[probei]
+                << " for " << probeName(probei).c_str()
+                << " with fixedToTank no: a sensor face lies on a tank"
+                << " wall and moves with it; expected fixedToTank yes (the"
+                << " location in tank coordinates) or diameter 0"
+                << exit(FatalIOError);
         }
     }
 
-    for (const label j : near)
+    // The faces, in the tank frame
+    const scalar L0 = info_.L0();
+    DynamicList<point> pts;
+    DynamicList<scalar> wts;
+    normal_.setSize(nProbes, Zero);
+    faceStart_.setSize(nProbes + 1);
+    faceStart_[0] = 0;
+    forAll(locations_, probei)
     {
-        const vector d(space.project(xp[j] - x));
-        const scalar r2 = magSqr(d);
-        if (r2 >= re2) continue;
-
-        const scalar w = info_.kernel(r2);
-        if (kind[j] == cpm::FLUID)
+        const scalar D = diameter_[probei];
+        if (D > 0)
         {
-            nf += w;
-        }
-        else
-        {
-            nw += w;
-
-            // A wall particle without fluid within r_e has no wall
-            // condition (no pressure equation; the solver leaves 0)
-            bool wet = false;
-            for (const label k : near)
+            const cpm::sensorFace face
+            (
+                info_.space(), info_.tank(), locations_[probei], D, L0
+            );
+            if (!face.onWall())
             {
-                if
-                (
-                    kind[k] == cpm::FLUID
-                 && magSqr(space.project(xp[k] - xp[j])) < re2
-                )
-                {
-                    wet = true;
-                    break;
-                }
+                FatalIOErrorInFunction(dict)
+                    << "Entry '" << key << "' is " << D << " for "
+                    << probeName(probei).c_str()
+                    << ", which is not on a wall face (no wall within"
+                    << " L0 = " << L0 << " m, no wall normal): a sensor"
+                    << " face lies on a wall; expected the location on the"
+                    << " inner face of a wall (tank coordinates) or"
+                    << " diameter 0" << exit(FatalIOError);
             }
-            if (!wet) continue;
-        }
+            normal_[probei] = face.normal();
+            pts.append(face.points());
+            wts.append(face.weights());
 
-        Eigen::Vector4d e;
-        e(0) = 1;
-        for (label c = 0; c < nc; ++c)
-        {
-            e(c + 1) = d[comp[c]]*invL0;
+            if (face.nOffWall())
+            {
+                WarningInFunction
+                    << name() << ": the sensor face of "
+                    << probeName(probei).c_str()
+                    << " (diameter " << D << " m, normal " << face.normal()
+                    << ") has " << face.nOffWall() << " of "
+                    << face.points().size() << " points further than L0"
+                    << " from the wall, up to " << face.maxOffWall()
+                    << " m from the centre: is the face larger than the"
+                    << " wall it sits on?" << endl;
+            }
         }
-        for (label c = nc + 1; c < 4; ++c)
-        {
-            e(c) = 0;
-        }
-        M.noalias() += w*e*e.transpose();
-        b += (w*p[j])*e;
-        ++count;
+        faceStart_[probei + 1] = pts.size();
     }
+    facePoints_.transfer(pts);
+    faceWeight_.transfer(wts);
 
-    if (nf <= 0 || info_.alpha(nf, nw) < 0.5)
-    {
-        nUsed = 0;
-        return 0;
-    }
-    nUsed = count;
-
-    return nc == 3 ? fitValue<4>(M, b) : fitValue<3>(M, b);
+    const label nSamples = nProbes + facePoints_.size();
+    xGlobal_.setSize(nSamples);
+    pSample_.setSize(nSamples, Zero);
+    nSample_.setSize(nSamples, Zero);
+    near_.setSize(nSamples);
 }
 
 
@@ -200,15 +199,25 @@ Foam::functionObjects::cpmProbes::cpmProbes
 :
     timeFunctionObject(name, runTime),
     info_(runTime, dict),
+    pressure_(info_),
     locations_(dict.get<pointField>("probeLocations")),
     names_(),
     fixedToTank_(true),
+    diameter_(),
+    normal_(),
+    faceStart_(),
+    facePoints_(),
+    faceWeight_(),
     pFile_(),
+    pPointFile_(),
     nFile_(),
-    xGlobal_(locations_.size()),
+    xGlobal_(),
+    pSample_(),
+    nSample_(),
     pValue_(locations_.size(), Zero),
+    pPoint_(locations_.size(), Zero),
     nUsed_(locations_.size(), Zero),
-    near_(locations_.size())
+    near_()
 {
     if (locations_.empty())
     {
@@ -218,6 +227,7 @@ Foam::functionObjects::cpmProbes::cpmProbes
     }
 
     read(dict);
+    setFaces(dict);
 
     if (Pstream::master())
     {
@@ -228,6 +238,10 @@ Foam::functionObjects::cpmProbes::cpmProbes
         );
         dir.clean();
         pFile_ = openFile(dir, "p");
+        if (facePoints_.size())
+        {
+            pPointFile_ = openFile(dir, "pPoint");
+        }
         nFile_ = openFile(dir, "nParticles");
     }
 }
@@ -250,6 +264,13 @@ bool Foam::functionObjects::cpmProbes::read(const dictionary& dict)
     }
 
     fixedToTank_ = dict.getOrDefault<bool>("fixedToTank", true);
+    if (!fixedToTank_ && facePoints_.size())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'fixedToTank' is no for probes with a sensor diameter:"
+            << " a sensor face lies on a tank wall and moves with it;"
+            << " expected fixedToTank yes" << exit(FatalIOError);
+    }
 
     return true;
 }
@@ -257,8 +278,8 @@ bool Foam::functionObjects::cpmProbes::read(const dictionary& dict)
 
 bool Foam::functionObjects::cpmProbes::execute()
 {
-    const cpm::cpmCloudFields* cloudPtr = info_.cloud();
-    if (!cloudPtr)
+    cpm::particleSearch& search = info_.search();
+    if (!search.update())
     {
         WarningInFunction
             << name() << ": no cloud " << info_.cloudName()
@@ -268,19 +289,44 @@ bool Foam::functionObjects::cpmProbes::execute()
     }
 
     const septernion T(info_.tankPose());
+    const label nProbes = locations_.size();
     forAll(locations_, probei)
     {
         xGlobal_[probei] =
             fixedToTank_ ? T.transformPoint(locations_[probei])
                          : locations_[probei];
     }
+    forAll(facePoints_, k)
+    {
+        xGlobal_[nProbes + k] = T.transformPoint(facePoints_[k]);
+    }
 
-    const label nProbes = locations_.size();
+    const label nSamples = xGlobal_.size();
     #pragma omp parallel for schedule(dynamic)
+    for (label s = 0; s < nSamples; ++s)
+    {
+        pSample_[s] =
+            pressure_.estimate(search, xGlobal_[s], near_[s], nSample_[s]);
+    }
+
     for (label probei = 0; probei < nProbes; ++probei)
     {
-        pValue_[probei] =
-            sample(*cloudPtr, xGlobal_[probei], near_[probei], nUsed_[probei]);
+        pPoint_[probei] = pSample_[probei];
+        nUsed_[probei] = nSample_[probei];
+        const label k0 = faceStart_[probei], k1 = faceStart_[probei + 1];
+        if (k1 > k0)
+        {
+            scalar sum = 0;
+            for (label k = k0; k < k1; ++k)
+            {
+                sum += faceWeight_[k]*pSample_[nProbes + k];
+            }
+            pValue_[probei] = sum;
+        }
+        else
+        {
+            pValue_[probei] = pPoint_[probei];
+        }
     }
 
     if (Pstream::master())
@@ -298,6 +344,17 @@ bool Foam::functionObjects::cpmProbes::execute()
         }
         os  << endl;
         on  << endl;
+
+        if (pPointFile_.valid())
+        {
+            OFstream& oq = *pPointFile_;
+            oq  << setw(w) << time_.timeOutputValue();
+            forAll(locations_, probei)
+            {
+                oq  << ' ' << setw(w) << pPoint_[probei];
+            }
+            oq  << endl;
+        }
     }
 
     return true;

@@ -19,7 +19,8 @@ Description
     (each sample is written when taken, so no step is lost).
 
     Output, in the format of OpenFOAM's probes function object:
-      postProcessing/<name>/<startTime>/p           pressure [Pa]
+      postProcessing/<name>/<startTime>/p           pressure [Pa] (with a
+                                                    diameter: face mean)
       postProcessing/<name>/<startTime>/nParticles  particles in the
                                                     estimate (0: dry)
     headed
@@ -33,48 +34,46 @@ Description
     and, when 'names' is given, the name as a trailing comment (OpenFOAM
     puts its "  # Not Found" there).
 
-    Pressure estimate at a point x (global position of the probe):
-      1. Wet or dry: the liquid fraction alpha(x) of cpmCaseInfo (fluid
-         kernel sum over the part of the kernel not taken by wall
-         particles). alpha < 1/2, in particular no fluid particle within
-         r_e (a dry sensor), gives p = 0 and nParticles = 0: the point is
-         in the air, where the gauge pressure is zero. Without this test a
-         point just above the free surface would read the (negative)
-         extrapolation of the hydrostatic field.
-      2. Wet: a first-order weighted least-squares fit
-             p(y) ~ c0 + c . (y - x)/L0
-         through the pressures of all fluid AND wall particles within r_e
-         of x, weights the Wendland C2 kernel; p(x) = c0. Wall particles
-         with no fluid particle within r_e are left out: they have no
-         wall condition (no pressure equation; the solver sets them to
-         0), which matters at wall edges and corners. The fit
-         reproduces any linear field exactly, whatever the particle
-         distribution, so hydrostatic pressure (also in an accelerated
-         frame) is exact anywhere, next to the free surface included. If
-         the 3x3 (2D) or 4x4 (3D) normal matrix is singular (smallest over
-         largest eigenvalue below 1e-8: too few or collinear particles)
-         the Shepard mean sum w p/sum w is used instead.
+    Pressure at a point (the probe's global position): the estimate of
+    cpm::pointPressure, from the particles within r_e of the point found
+    with the cloud's particleSearch, so a probe costs O(neighbours), not
+    O(N). A dry point (liquid fraction below 1/2) reads p = 0 and
+    nParticles = 0; a wet one the value at the point of a first-order
+    weighted least-squares fit through the fluid and wet wall particles,
+    exact for a linear (e.g. hydrostatic) field, also on the inner face of
+    a wall (a wall-mounted sensor), where the wall particles carry the
+    pressure of the generalised wall condition.
 
-    Wall-mounted sensors (a point on the inner face of a wall): the same
-    fit, which there is an interpolation across the wall rather than an
-    extrapolation, because the wall particles carry the pressure of the
-    generalised wall condition (see pressureEquation): the fluid pressure
-    continued into the wall along the hydrostatic gradient rho0 (g - a_w).
-    Fluid and wall values together thus form a field that is linear
-    across the wall face to first order, and the fit at the face gives
-    the wall pressure. The alternatives were rejected because:
-      - a distance-weighted mean of first-layer wall particles reads the
-        pressure half a spacing behind the face, off by
-        rho0 (g - a_w).n L0/2 wherever that is not zero (e.g. by
-        rho0 g L0/2 on the bottom: 4 % of the pressure 100 mm deep at
-        L0 = 8 mm), and is noisy by itself;
-      - a fluid-only fit extrapolates half a spacing beyond its data on a
-        one-sided stencil, which amplifies the particle noise.
-    The number of particles used (written to nParticles) is, on the
-    undisturbed lattice with r_e = 2.1 L0, 33-40 (3D) / 13-14 (2D) at an
-    interior point and 30-36 (3D) / 12-16 (2D) on a wall face or a wall
-    edge (fluid plus the wall particles of both layers that have fluid
-    neighbours; testFunctionObjects).
+    Sensor diameter (optional 'diameter', or 'diameters' per probe): a
+    pressure transducer does not read the pressure at a point but the force
+    on its membrane divided by the membrane's area. An impact whose front
+    sweeps over the face is thus spread over the time the front takes to
+    cross it, and a partly wetted sensor reads only the wetted share. To
+    compare like with like, a probe with diameter D > 0 reads the mean of
+    the point estimate above over its face: a disc of diameter D (2D: a
+    segment of length D in the particles' plane) centred at the probe
+    location, perpendicular to the wall normal there, in the tank frame
+    (so D > 0 needs fixedToTank yes). The face, its normal and its
+    quadrature (set up at construction, refined with D/L0, exact for a
+    quadratic field): cpm::sensorFace. If there is no wall within L0 of
+    the probe, D > 0 is a FatalIOError naming the probe and the entry.
+    Points of the face in the air read 0, as the point estimate does.
+    Face points further than L0 from the wall (a face larger than the
+    wall face it sits on, a tangent disc on a strongly curved wall) are
+    reported by a warning at construction.
+
+    With D > 0 the raw point estimate at the centre is written too (file
+    pPoint), every step, so that the face mean and the point value can be
+    compared. Neither is filtered in time: a ringing pressure rings in
+    both files; smoothing for plotting is a separate post-processing step,
+    never done here.
+
+    Output, with D > 0 for at least one probe, in addition:
+      postProcessing/<name>/<startTime>/pPoint      pressure at the probe
+                                                    point [Pa] (p: mean
+                                                    over the face)
+    in the same format (for a probe with D = 0 both hold the same value;
+    nParticles is that of the point estimate).
 
 Usage
     \verbatim
@@ -87,23 +86,34 @@ Usage
             probeLocations  ((0 0.02 0.1) (0 0.2 0.1));
             names           (P1 P2);        // optional
             fixedToTank     yes;            // optional
+            diameter        0.005;          // optional, or:
+            // diameters    (0.005 0);      // optional, one per probe
         }
     }
     \endverbatim
 
     \table
-        Property       | Description                       | Required | Default
-        type           | cpmProbes                         | yes |
-        probeLocations | list of points [m]                | yes |
-        names          | one word per probe                | no  | none
-        fixedToTank    | locations in tank coordinates     | no  | yes
-        cloud          | name of the cloud                 | no  | cpmCloud
+        Property       | Description                     | Required | Default
+        type           | cpmProbes                       | yes |
+        probeLocations | list of points [m]              | yes |
+        names          | one word per probe              | no  | none
+        fixedToTank    | locations in tank coordinates   | no  | yes
+        diameter       | sensor face diameter [m], all   | no  | 0
+        diameters      | sensor face diameter per probe  | no  | diameter
+        cloud          | name of the cloud               | no  | cpmCloud
     \endtable
-    plus the usual function object controls (executeControl etc.).
+    plus the usual function object controls (executeControl etc.). The
+    case (L0, r_e, the tank) is the solver's: cpmSettings. A diameter of 0
+    is a point sensor (p as without the entry, bit for bit, and no pPoint
+    file); 'diameter' and 'diameters' are exclusive. The locations and
+    diameters are read at construction only.
 
 See also
     Foam::probes (OpenFOAM's, which needs a mesh)
     Foam::cpm::cpmCaseInfo
+    Foam::cpm::particleSearch
+    Foam::cpm::pointPressure
+    Foam::cpm::sensorFace
 
 SourceFiles
     cpmProbes.C
@@ -115,6 +125,8 @@ SourceFiles
 
 #include "timeFunctionObject.H"
 #include "cpmCaseInfo.H"
+#include "pointPressure.H"
+#include "sensorFace.H"
 #include "OFstream.H"
 #include "pointField.H"
 #include "wordList.H"
@@ -139,6 +151,9 @@ class cpmProbes
 
         cpm::cpmCaseInfo info_;
 
+        //- The point estimate (after info_: it keeps a reference to it)
+        cpm::pointPressure pressure_;
+
         //- Locations as given (tank frame unless !fixedToTank_)
         pointField locations_;
 
@@ -147,16 +162,37 @@ class cpmProbes
 
         bool fixedToTank_;
 
-        //- Output files
+        //- Sensor face diameter per probe [m] (0: point sensor)
+        scalarField diameter_;
+
+        //- Unit normal of the sensor face into the wall, tank frame (zero
+        //  for a point sensor)
+        vectorField normal_;
+
+        //- The face points of probe i are faceStart_[i] to
+        //  faceStart_[i+1]-1 of facePoints_ (tank frame) and faceWeight_
+        labelList faceStart_;
+        pointField facePoints_;
+        scalarField faceWeight_;
+
+        //- Output files (pPointFile_ only with a face)
         autoPtr<OFstream> pFile_;
+        autoPtr<OFstream> pPointFile_;
         autoPtr<OFstream> nFile_;
 
-        //- Work arrays (global locations, results)
+        //- Work arrays: the sample points (global), the probe points
+        //  first, then the face points, and their estimates
         pointField xGlobal_;
+        scalarField pSample_;
+        labelList nSample_;
+
+        //- Results per probe: face mean (or point value), point value,
+        //  particles of the point estimate
         scalarField pValue_;
+        scalarField pPoint_;
         labelList nUsed_;
 
-        //- Per probe: the particles within 2 r_e (only grows)
+        //- Per sample point: the particles within r_e (only grows)
         List<DynamicList<label>> near_;
 
 
@@ -166,14 +202,11 @@ class cpmProbes
         autoPtr<OFstream> openFile(const fileName& dir, const word& field)
             const;
 
-        //- Pressure at x and the number of particles used
-        scalar sample
-        (
-            const cpm::cpmCloudFields& cloud,
-            const point& x,
-            DynamicList<label>& near,
-            label& nUsed
-        ) const;
+        //- Read diameter/diameters and set up the sensor faces
+        void setFaces(const dictionary& dict);
+
+        //- Probe i for messages: index, name, location
+        std::string probeName(const label probei) const;
 
 
         //- No copy construct
@@ -213,6 +246,43 @@ public:
 
         //- Nothing: execute() writes
         virtual bool write();
+
+        //- Quadrature of a sensor face of diameter D (> 0) perpendicular
+        //  to the unit vector n: sensorFace::rule
+        static void faceRule
+        (
+            const cpm::spaceInfo& space,
+            const vector& n,
+            const scalar D,
+            const scalar L0,
+            DynamicList<vector>& offsets,
+            DynamicList<scalar>& weights
+        )
+        {
+            cpm::sensorFace::rule(space, n, D, L0, offsets, weights);
+        }
+
+        //- The pressures of the last execute(), per probe [Pa]: the face
+        //  mean for a probe with a diameter, else the point value
+        const scalarField& values() const { return pValue_; }
+
+        //- The point values of the last execute(), per probe [Pa]
+        const scalarField& pointValues() const { return pPoint_; }
+
+        //- Sensor diameters [m]
+        const scalarField& diameters() const { return diameter_; }
+
+        //- Sensor face normals (into the wall, tank frame; zero: point)
+        const vectorField& normals() const { return normal_; }
+
+        //- Number of face points of probe i (0: point sensor)
+        label nFacePoints(const label probei) const
+        {
+            return faceStart_[probei + 1] - faceStart_[probei];
+        }
+
+        //- The particles used by the last execute(), per probe
+        const labelList& nParticles() const { return nUsed_; }
 };
 
 

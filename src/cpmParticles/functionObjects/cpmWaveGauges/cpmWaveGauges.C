@@ -11,6 +11,8 @@ License
 #include "OStringStream.H"
 #include "addToRunTimeSelectionTable.H"
 
+#include <algorithm>
+
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 namespace Foam
@@ -56,16 +58,7 @@ void Foam::functionObjects::cpmWaveGauges::readLines(const dictionary& dict)
     {
         const List<vector2D> xy(dict.get<List<vector2D>>("gauges"));
 
-        const cpm::tankShape* tank = info_.tank();
         const vector& g = info_.g();
-        if (!tank)
-        {
-            FatalIOErrorInFunction(dict)
-                << "Entry 'gauges' as (x y) needs the tank's height from"
-                << " constant/tankProperties, which is missing: give the"
-                << " line ends ((x y z0) (x y z1)) instead"
-                << exit(FatalIOError);
-        }
         if (mag(g.x()) + mag(g.y()) > 1e-6*mag(g) || !(g.z() < 0))
         {
             FatalIOErrorInFunction(dict)
@@ -73,7 +66,7 @@ void Foam::functionObjects::cpmWaveGauges::readLines(const dictionary& dict)
                 << " = " << g << " is not along -z: give the line ends"
                 << " ((x y z0) (x y z1)) instead" << exit(FatalIOError);
         }
-        const boundBox bb(tank->bounds());
+        const boundBox bb(info_.tank().bounds());
         lines_.setSize(xy.size());
         forAll(xy, i)
         {
@@ -107,15 +100,15 @@ void Foam::functionObjects::cpmWaveGauges::readLines(const dictionary& dict)
 
 Foam::scalar Foam::functionObjects::cpmWaveGauges::elevation
 (
-    const cpm::cpmCloudFields& cloud,
+    const cpm::particleSearch& search,
     const point& a,
     const point& b
 )
 {
     const cpm::spaceInfo& space = info_.space();
+    const cpm::cpmCloudFields& cloud = search.cloud();
     const vectorField& x = cloud.positions();
     const labelField& kind = cloud.kind();
-    const label n = x.size();
     const scalar re = info_.re();
     const scalar re2 = re*re;
 
@@ -123,11 +116,23 @@ Foam::scalar Foam::functionObjects::cpmWaveGauges::elevation
     const scalar len = mag(ab);
     const vector e(ab/len);
 
-    // 1. Particles within r_e of the line
+    // 1. Particles within r_e of the line, from r_e before its start to
+    //    r_e past its end: the candidates of the cells along the line, in
+    //    index order (so that the sums do not depend on the binning)
+    near_.clear();
+    search.forEachNearSegment
+    (
+        a - re*e,
+        a + (len + re)*e,
+        re,
+        [this](const label j) { near_.append(j); }
+    );
+    std::sort(near_.begin(), near_.end());
+
     s_.clear();
     r2_.clear();
     fluid_.clear();
-    for (label j = 0; j < n; ++j)
+    for (const label j : near_)
     {
         const vector d(space.project(x[j] - a));
         const scalar s = d & e;
@@ -165,7 +170,8 @@ Foam::scalar Foam::functionObjects::cpmWaveGauges::elevation
         scalar h = 0;
         for (label k = 0; k <= nSamples; ++k)
         {
-            const scalar a = min(max(alphaAt(k*ds) + 0.5, scalar(0)), scalar(1));
+            const scalar a =
+                min(max(alphaAt(k*ds) + 0.5, scalar(0)), scalar(1));
             h += ((k == 0 || k == nSamples) ? 0.5 : 1.0)*a*ds;
         }
         return h;
@@ -225,7 +231,7 @@ Foam::scalar Foam::functionObjects::cpmWaveGauges::elevation
 
 void Foam::functionObjects::cpmWaveGauges::measure
 (
-    const cpm::cpmCloudFields& cloud,
+    const cpm::particleSearch& search,
     scalarField& h
 )
 {
@@ -242,7 +248,7 @@ void Foam::functionObjects::cpmWaveGauges::measure
             fixedToTank_ ? T.transformPoint(lines_[i].second())
                          : lines_[i].second()
         );
-        h[i] = elevation(cloud, a, b);
+        h[i] = elevation(search, a, b);
     }
 }
 
@@ -328,6 +334,7 @@ Foam::functionObjects::cpmWaveGauges::cpmWaveGauges
     integral_(false),
     h0_(),
     measureH0_(false),
+    near_(),
     s_(),
     r2_(),
     fluid_(),
@@ -358,9 +365,9 @@ Foam::functionObjects::cpmWaveGauges::cpmWaveGauges
                 h0_[i] = (zStill - lines_[i].first().z())/ez;
             }
         }
-        else if (info_.cloud())
+        else if (info_.search().update())
         {
-            measure(*info_.cloud(), h0_);
+            measure(info_.search(), h0_);
         }
         else
         {
@@ -408,8 +415,8 @@ bool Foam::functionObjects::cpmWaveGauges::read(const dictionary& dict)
 
 bool Foam::functionObjects::cpmWaveGauges::execute()
 {
-    const cpm::cpmCloudFields* cloudPtr = info_.cloud();
-    if (!cloudPtr)
+    cpm::particleSearch& search = info_.search();
+    if (!search.update())
     {
         WarningInFunction
             << name() << ": no cloud " << info_.cloudName()
@@ -420,11 +427,11 @@ bool Foam::functionObjects::cpmWaveGauges::execute()
 
     if (measureH0_)
     {
-        measure(*cloudPtr, h0_);
+        measure(search, h0_);
         measureH0_ = false;
     }
 
-    measure(*cloudPtr, h_);
+    measure(search, h_);
 
     if (writeToFile())
     {

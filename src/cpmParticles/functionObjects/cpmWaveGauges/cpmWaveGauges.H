@@ -18,26 +18,25 @@ Description
     with the default executeControl timeStep; writeControl has no effect.
 
     A gauge is given either as (x y), the vertical line at tank-frame x, y
-    from the bottom to the top of the tank's bounding box (needs
-    constant/tankProperties and g along -z), or by its two ends
-    ((x y z0) (x y z1)), from start to end (any direction).
+    from the bottom to the top of the tank's bounding box (needs g along
+    -z), or by its two ends ((x y z0) (x y z1)), from start to end (any
+    direction).
 
     Elevation h: the distance along the line from its start to the free
     surface, where the surface is the level alpha = 1/2 of the liquid
     fraction of cpmCaseInfo, the counterpart of interfaceHeight's
     alpha = 1/2:
       1. the fluid and wall particles within r_e of the line are gathered
-         once per gauge and step;
+         once per gauge and step, from the cells along the line of the
+         cloud's particleSearch (binned at the current positions once per
+         step): O(particles near the line), not O(N);
       2. method crossing (default): alpha is sampled every L0/4 from the
          line's end down; h is the first (highest) crossing of 1/2, solved
          for within the two samples around it;
          method integral (as OpenFOAM's interfaceHeight): h is the
          integral of alpha along the line, so that spray above the surface
-         adds only its own small liquid fraction. Measured: it reads
-         smoother peaks in the prismatic tank (E1/E2 2.5 instead of 1.8)
-         but is further from linear theory at a wall gauge 1 L0 from the
-         wall in 2D forced sway (57 % instead of 22 % in the first period),
-         and reads a flat lattice surface 0.13 L0 low instead of 0.01 L0;
+         adds only its own small liquid fraction (the two compared:
+         docs/functionObjects.md);
       3. h = 0 if alpha stays below 1/2 (dry gauge), h = line length if it
          is above 1/2 at the end (submerged gauge).
     alpha accounts for the wall particles, so a gauge next to or on a wall
@@ -48,10 +47,8 @@ Description
     (alpha below 0.48) are ignored; a connected sheet or blob of liquid
     above the surface is, as for a real gauge, read as the surface. The
     level is found by regula falsi inside the bracketing L0/4 interval, so
-    it does not depend on where the samples fall. On a flat surface of the
-    undisturbed lattice (d half a spacing above the top layer) the error
-    is about 0.01 L0, in the open as next to a wall, in 3D and 2D
-    (testFunctionObjects).
+    it does not depend on where the samples fall (accuracy on a flat
+    lattice surface: docs/functionObjects.md).
 
     With 'relative yes' the output is h - h0, h0 the still level of each
     gauge: from the entry stillLevel (the tank-frame z of the still
@@ -94,13 +91,16 @@ Usage
         fixedToTank | lines in tank coordinates            | no  | yes
         relative    | write h - h0 (still level)           | no  | no
         stillLevel  | tank-frame z of the still surface [m] | no  | measured
+        method      | crossing or integral (Description)   | no  | crossing
         cloud       | name of the cloud                    | no  | cpmCloud
     \endtable
     plus the usual function object and writeFile controls (writePrecision).
+    The case (L0, r_e, g, the tank) is the solver's: cpmSettings.
 
 See also
     Foam::functionObjects::interfaceHeight (OpenFOAM, needs a mesh)
     Foam::cpm::cpmCaseInfo
+    Foam::cpm::particleSearch
 
 SourceFiles
     cpmWaveGauges.C
@@ -156,8 +156,9 @@ class cpmWaveGauges
         //- Whether h0_ is still to be measured
         bool measureH0_;
 
-        //- Work arrays: the particles near one line (axial coordinate,
-        //  squared distance from the line, fluid or not)
+        //- Work arrays: the particles near one line (index, axial
+        //  coordinate, squared distance from the line, fluid or not)
+        DynamicList<label> near_;
         DynamicList<scalar> s_;
         DynamicList<scalar> r2_;
         DynamicList<bool> fluid_;
@@ -171,12 +172,12 @@ class cpmWaveGauges
         void readLines(const dictionary& dict);
 
         //- Elevation along every line for the current cloud and pose
-        void measure(const cpm::cpmCloudFields& cloud, scalarField& h);
+        void measure(const cpm::particleSearch& search, scalarField& h);
 
         //- Elevation along the global line a -> b
         scalar elevation
         (
-            const cpm::cpmCloudFields& cloud,
+            const cpm::particleSearch& search,
             const point& a,
             const point& b
         );
@@ -221,6 +222,10 @@ public:
 
         //- Nothing: execute() writes
         virtual bool write();
+
+        //- The elevations of the last execute() above the line starts
+        //  (not relative to the still level), per gauge [m]
+        const scalarField& heights() const { return h_; }
 };
 
 

@@ -15,8 +15,8 @@ Description
     the min faces. Along an axis whose extent is not a whole number of
     spacings the wall particles behind the max face are anchored to that
     face instead, so the gap between the last fluid column and those wall
-    particles lies between L0 and 2 L0 (a warning gives the extents to use
-    for an undisturbed lattice).
+    particles lies between L0 and 2 L0 (a warning names the extents: an
+    undisturbed lattice needs whole multiples of L0).
 
     In 2D the particles lie in the mid-plane of the box's out-of-plane
     extent; the outline is the box itself (given a thickness of L0 if the
@@ -32,6 +32,13 @@ Usage
         max     (0.584 0.146 0.35);
     }
     \endverbatim
+
+    \table
+        Property | Description                                 | Required
+        type     | box                                         | yes
+        min      | lower corner of the liquid domain [m]       | yes
+        max      | upper corner [m]; at least 2 L0 larger than min in every in-space direction | yes
+    \endtable
 
 SourceFiles
     boxTank.C

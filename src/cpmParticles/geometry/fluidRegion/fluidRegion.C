@@ -7,9 +7,35 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "fluidRegion.H"
+#include "cpmTypes.H"
 #include "mathematicalConstants.H"
 
 #include <cmath>
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+const Foam::Enum<Foam::cpm::fluidRegion::regionType>
+Foam::cpm::fluidRegion::regionTypeNames
+({
+    { regionType::box, "box" },
+    { regionType::depth, "depth" },
+    { regionType::fillRatio, "fillRatio" },
+});
+
+const Foam::Enum<Foam::cpm::fluidRegion::elevationType>
+Foam::cpm::fluidRegion::elevationTypeNames
+({
+    { elevationType::cosine, "cosine" },
+    { elevationType::tilt, "tilt" },
+});
+
+const Foam::Enum<Foam::vector::components>
+Foam::cpm::fluidRegion::horizontalAxisNames
+({
+    { vector::X, "x" },
+    { vector::Y, "y" },
+});
+
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -32,11 +58,10 @@ Foam::cpm::fluidRegion::fluidRegion
     waveNumber_(0),
     tol_(1e-9*mag(tankBounds.span()))
 {
-    const word t(dict.get<word>("type"));
+    type_ = readChoice(regionTypeNames, dict, "type");
 
-    if (t == "box")
+    if (type_ == regionType::box)
     {
-        type_ = regionType::box;
         const point lo(dict.get<point>("min"));
         const point hi(dict.get<point>("max"));
 
@@ -63,15 +88,14 @@ Foam::cpm::fluidRegion::fluidRegion
         }
         box_ = boundBox(lo, hi);
     }
-    else if (t == "depth" || t == "fillRatio")
+    else
     {
         // Any tank: the bounding box cut at the level, the tank's inside
         // test does the rest
         const scalar H = tankBounds.span().z();
 
-        if (t == "depth")
+        if (type_ == regionType::depth)
         {
-            type_ = regionType::depth;
             depth_ = dict.get<scalar>("depth");
 
             if (!(depth_ > 0 && depth_ <= H))
@@ -84,7 +108,6 @@ Foam::cpm::fluidRegion::fluidRegion
         }
         else
         {
-            type_ = regionType::fillRatio;
             const scalar r = dict.get<scalar>("fillRatio");
 
             if (!(r > 0 && r <= 1))
@@ -100,12 +123,6 @@ Foam::cpm::fluidRegion::fluidRegion
         point hi(tankBounds.max());
         hi.z() = tankBounds.min().z() + depth_;
         box_ = boundBox(tankBounds.min(), hi);
-    }
-    else
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'type' of 'fluid' is '" << t
-            << "': expected box, depth or fillRatio" << exit(FatalIOError);
     }
 
     level_ = box_.max().z();
@@ -132,45 +149,21 @@ void Foam::cpm::fluidRegion::readElevation
     const boundBox& tankBounds
 )
 {
-    const word t(eDict.get<word>("type"));
-    if (t == "cosine")
-    {
-        elevation_ = elevationType::cosine;
-    }
-    else if (t == "tilt")
-    {
-        elevation_ = elevationType::tilt;
-    }
-    else
-    {
-        FatalIOErrorInFunction(eDict)
-            << "Entry 'type' of 'fluid/surfaceElevation' is '" << t
-            << "': expected cosine or tilt" << exit(FatalIOError);
-    }
+    elevation_ = readChoice(elevationTypeNames, eDict, "type");
 
-    const word dir(eDict.get<word>("direction"));
-    if (dir == "x")
-    {
-        axis_ = 0;
-    }
-    else if (dir == "y")
-    {
-        axis_ = 1;
-    }
-    else
-    {
-        FatalIOErrorInFunction(eDict)
-            << "Entry 'direction' of 'fluid/surfaceElevation' is '" << dir
-            << "': expected x or y (a horizontal axis; z is the vertical)"
-            << exit(FatalIOError);
-    }
+    const vector::components dir
+    (
+        readChoice(horizontalAxisNames, eDict, "direction")
+    );
+    axis_ = direction(dir);
 
     sMin_ = box_.min()[axis_];
     length_ = box_.span()[axis_];
     if (!(length_ > tol_))
     {
         FatalIOErrorInFunction(eDict)
-            << "Entry 'direction' of 'fluid/surfaceElevation' is " << dir
+            << "Entry 'direction' of 'fluid/surfaceElevation' is "
+            << horizontalAxisNames[dir]
             << ", along which the liquid has no extent (" << length_
             << " m): in 2D use the in-plane horizontal axis"
             << exit(FatalIOError);

@@ -90,6 +90,7 @@ SourceFiles
 
 #include "boundBox.H"
 #include "dictionary.H"
+#include "Enum.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -108,7 +109,15 @@ public:
 
     enum class regionType { box, depth, fillRatio };
 
+    static const Enum<regionType> regionTypeNames;
+
     enum class elevationType { flat, cosine, tilt };
+
+    //- The surfaceElevation types (flat is its absence, not a name)
+    static const Enum<elevationType> elevationTypeNames;
+
+    //- The surfaceElevation directions: the horizontal axes x, y
+    static const Enum<vector::components> horizontalAxisNames;
 
 
 private:

@@ -192,7 +192,8 @@ Foam::cpm::tankShapes::prismaticTank::prismaticTank
     forAll(poly, i)
     {
         points_[i] = origin_ + vector(-0.5*length_, poly[i].x(), poly[i].y());
-        points_[n + i] = origin_ + vector(0.5*length_, poly[i].x(), poly[i].y());
+        points_[n + i] =
+            origin_ + vector(0.5*length_, poly[i].x(), poly[i].y());
     }
 
     faces_.setSize(n + 2);

@@ -27,11 +27,12 @@ Description
     from the side wall, to the side wall at upperHeight below the top.
 
     The tank is convex: the inside test is the intersection of the
-    half-spaces of its 10 faces (within 1e-4 L0), the volume is analytic,
-    the outline is the polyhedron itself, and a fluid particle that crossed
-    a wall is mirrored through the face plane it violates most (repeated
-    if it is then outside another face, near an edge), its velocity
-    component into that wall removed. Particles: see latticeTank.
+    half-spaces of its faces (10 with all four chamfers; within 1e-4 L0),
+    the volume is analytic, the outline is the polyhedron itself, and a
+    fluid particle that crossed a wall is mirrored through the face plane
+    it violates most (repeated if it is then outside another face, near an
+    edge), its velocity component into that wall removed. Particles: see
+    latticeTank.
 
     2D: planeNormal x gives the chamfered cross-section (the particles in
     the plane x = origin.x, the end walls ignored); planeNormal y gives the

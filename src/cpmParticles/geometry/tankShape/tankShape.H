@@ -114,7 +114,8 @@ public:
         //  surrounded by wall or by liquid alike
         vector wallNormal(const point& p, const scalar R) const;
 
-        //- Volume of the liquid domain below the fluid region, for checks
+        //- Volume of the whole liquid domain (2D: area of the section),
+        //  for checks
         virtual scalar volume() const = 0;
 
         //- Fluid particles (lattice points inside the domain and the fluid
@@ -127,11 +128,11 @@ public:
             DynamicList<point>& wallPoints
         ) const = 0;
 
-        //- Put fluid particles that crossed a wall face back inside by
-        //  reflection about the face, their velocity normal to the face
-        //  set to the wall's (zero in the tank frame). Returns the number
-        //  of particles moved; deepest is set to the particle that went
-        //  deepest (-1 if none) and depth to its depth [m].
+        //- Put fluid particles (tank frame) that crossed a wall face back
+        //  inside by reflection about the face, their velocity component
+        //  into the wall removed (an outward one is kept). Returns the
+        //  number of particles moved; deepest is set to the particle that
+        //  went deepest (-1 if none) and depth to its depth [m].
         virtual label reflect
         (
             vectorField& x,

@@ -180,7 +180,7 @@ public:
             return positions_.size();
         }
 
-        //- Resize all six fields; new entries are zero (kind FLUID)
+        //- Resize all seven fields; new entries are zero (kind FLUID)
         void setSize(const label n);
 
         //- FatalError naming the fields whose size is not size()
@@ -238,7 +238,7 @@ public:
                 return true;
             }
 
-            //- Check the sizes, then write the six fields into
+            //- Check the sizes, then write the seven fields into
             //  <time().timeName()>/lagrangian/<cloudName>/
             virtual bool writeObject
             (

@@ -23,9 +23,11 @@ Description
     is positive (faces outward), so a wrongly oriented face list stops with
     a FatalError instead of producing an inside-out mesh.
 
-    In 2D the tank is given a small thickness in the out-of-plane direction,
-    centred on the particles' plane (out-of-plane coordinate 0), since
-    OpenFOAM meshes are always 3D.
+    OpenFOAM meshes are always 3D. In 2D each tank shape's outline()
+    decides: the box tank writes its box (given a thickness of L0 about its
+    plane if its out-of-plane extent is zero), the prismatic tank its 3D
+    polyhedron. box2D() builds a box of a given thickness centred on
+    out-of-plane coordinate 0 (used by testCloudIO).
 
     For a moving tank, writePoints() / writeMoved() write
     <time>/polyMesh/points with the transformed points; ParaView then moves

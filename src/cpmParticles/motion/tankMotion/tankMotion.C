@@ -35,7 +35,10 @@ bool Foam::cpm::tankMotion::findMotionDict(const dictionary& meshDict)
 
     const word meshType
     (
-        meshDict.getOrDefault<word>("dynamicFvMesh", "dynamicMotionSolverFvMesh")
+        meshDict.getOrDefault<word>
+        (
+            "dynamicFvMesh", "dynamicMotionSolverFvMesh"
+        )
     );
 
     if (meshType == "staticFvMesh")
@@ -98,7 +101,11 @@ bool Foam::cpm::tankMotion::findMotionDict(const dictionary& meshDict)
     }
 
     const word meshCoeffs(meshType + "Coeffs");
-    if (meshDict.isDict(meshCoeffs) && meshDict.subDict(meshCoeffs).found(keyword))
+    if
+    (
+        meshDict.isDict(meshCoeffs)
+     && meshDict.subDict(meshCoeffs).found(keyword)
+    )
     {
         motionDict_ = meshDict.subDict(meshCoeffs);
         source_ = where + ", " + meshCoeffs;

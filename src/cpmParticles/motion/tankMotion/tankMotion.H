@@ -34,20 +34,14 @@ Description
     moved with setTime(t, index), so the case's runTime is untouched and
     any t can be asked for.
 
-    Velocity and acceleration are differences of the transformation,
-    4th-order accurate: central 5-point stencils, or one-sided 6-point
-    ones within 2 steps of a table's ends. Because x = R(t) x0 + b(t) is
-    affine in x0, differencing R and b once per call is exactly the
-    difference of the transformed points (no angular-velocity algebra, so
-    rotation about any centre is right). Step h = 1e-3 s by default
-    (errors about h^4/30 |x^(5)| and h^4/90 |x^(6)| plus round-off
-    ~5 eps |x|/h^2: below 1e-7 relative for sloshing frequencies up to
-    20 rad/s; measured: 1e-9 relative at 18.9 rad/s), reduced to a tenth
-    of the tables' common time range and to a quarter of a
-    tabulated6DoFMotion table's first interval if those are shorter; set
-    it with the optional top-level entry differenceStep. Where the motion
-    itself has a kink (linear table interpolation at its rows, the end of
-    a ramp) the differences average over +-2 steps.
+    Velocity and acceleration are 4th-order differences of the
+    transformation: central 5-point stencils, or one-sided 6-point ones
+    within 2 steps of a table's ends. x = R(t) x0 + b(t) is affine in x0,
+    so R and b are differenced once per call (rotation about any centre is
+    right without angular-velocity algebra). Step differenceStep (1e-3 s),
+    reduced to a tenth of the tables' common time range and to a quarter
+    of a tabulated6DoFMotion table's first interval if those are shorter.
+    Accuracy and its measurement: docs/tankMotion.md.
     Not thread-safe (one private Time): call it from one thread; the loop
     over the points inside is OpenMP-parallel.
 

@@ -7,25 +7,25 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "cellLinkedList.H"
-#include "boundBox.H"
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::label Foam::cpm::cellLinkedList::build
+Foam::label Foam::cpm::cellLinkedList::bin
 (
     const vectorField& x,
-    const scalar radius,
-    neighbourList& nbr
+    const scalar cellSize
 )
 {
     const label n = x.size();
-    nbr.radius_ = radius;
-    nbr.offsets_.resize(n + 1);
-    nbr.offsets_[0] = 0;
+
+    cellOf_.resize(n);
+    sorted_.resize(n);
 
     if (n == 0)
     {
-        nbr.indices_.clear();
+        cellStart_.clear();
+        cursor_.clear();
+        nc_[0] = nc_[1] = nc_[2] = 0;
         return -1;
     }
 
@@ -35,16 +35,16 @@ Foam::label Foam::cpm::cellLinkedList::build
         lo = min(lo, x[i]);
         hi = max(hi, x[i]);
     }
+    lo_ = lo;
 
     const bool twoD = space_.twoD();
-    label nc[3];
     double nCellsD = 1;
     for (direction d = 0; d < 3; ++d)
     {
-        nc[d] = (twoD && d == space_.normal)
+        nc_[d] = (twoD && d == space_.normal)
             ? 1
-            : max(label(1), label((hi[d] - lo[d])/radius) + 1);
-        nCellsD *= nc[d];
+            : max(label(1), label((hi[d] - lo[d])/cellSize) + 1);
+        nCellsD *= nc_[d];
     }
 
     // A box this much larger than the particle count means a runaway
@@ -58,26 +58,30 @@ Foam::label Foam::cpm::cellLinkedList::build
             const scalar d = magSqr(x[i] - c);
             if (d > dFar) { dFar = d; far = i; }
         }
+
+        // One cell as large as the box: every query sees every particle
+        nc_[0] = nc_[1] = nc_[2] = 1;
+        inv_ = 1/max(cmptMax(hi - lo), cellSize);
+        cellStart_.resize(2);
+        cursor_.resize(1);
+        cellStart_[0] = 0;
+        cellStart_[1] = n;
+        for (label i = 0; i < n; ++i)
+        {
+            cellOf_[i] = 0;
+            sorted_[i] = i;
+        }
         return far;
     }
 
-    const label nCells = nc[0]*nc[1]*nc[2];
-    const scalar inv = 1.0/radius;
+    const label nCells = nc_[0]*nc_[1]*nc_[2];
+    inv_ = 1.0/cellSize;
 
-    cellOf_.resize(n);
     cellStart_.resize(nCells + 1);
     cursor_.resize(nCells);
-    sorted_.resize(n);
 
-    auto cellIndex = [&](const vector& p, label ijk[3])
-    {
-        for (direction d = 0; d < 3; ++d)
-        {
-            ijk[d] = (nc[d] == 1) ? 0 : min(nc[d] - 1, label((p[d] - lo[d])*inv));
-        }
-    };
-
-    // Counting sort of the particles into cells
+    // Counting sort of the particles into cells (stable: increasing index
+    // within a cell)
     for (label c = 0; c <= nCells; ++c)
     {
         cellStart_[c] = 0;
@@ -86,7 +90,7 @@ Foam::label Foam::cpm::cellLinkedList::build
     {
         label ijk[3];
         cellIndex(x[i], ijk);
-        const label c = ijk[0] + nc[0]*(ijk[1] + nc[1]*ijk[2]);
+        const label c = ijk[0] + nc_[0]*(ijk[1] + nc_[1]*ijk[2]);
         cellOf_[i] = c;
         ++cellStart_[c + 1];
     }
@@ -100,6 +104,35 @@ Foam::label Foam::cpm::cellLinkedList::build
         sorted_[cursor_[cellOf_[i]]++] = i;
     }
 
+    return -1;
+}
+
+
+Foam::label Foam::cpm::cellLinkedList::build
+(
+    const vectorField& x,
+    const scalar radius,
+    neighbourList& nbr
+)
+{
+    const label n = x.size();
+    nbr.radius_ = radius;
+    nbr.offsets_.resize(n + 1);
+    nbr.offsets_[0] = 0;
+
+    const label far = bin(x, radius);
+
+    if (n == 0)
+    {
+        nbr.indices_.clear();
+        return -1;
+    }
+    if (far >= 0)
+    {
+        return far;
+    }
+
+    const label nc[3] = {nc_[0], nc_[1], nc_[2]};
     const scalar r2 = radius*radius;
 
     // Visit the neighbours of i; the same loop counts and fills
@@ -107,9 +140,12 @@ Foam::label Foam::cpm::cellLinkedList::build
     {
         label ijk[3];
         cellIndex(x[i], ijk);
-        const label lo0 = max(label(0), ijk[0] - 1), hi0 = min(nc[0] - 1, ijk[0] + 1);
-        const label lo1 = max(label(0), ijk[1] - 1), hi1 = min(nc[1] - 1, ijk[1] + 1);
-        const label lo2 = max(label(0), ijk[2] - 1), hi2 = min(nc[2] - 1, ijk[2] + 1);
+        const label lo0 = max(label(0), ijk[0] - 1);
+        const label hi0 = min(nc[0] - 1, ijk[0] + 1);
+        const label lo1 = max(label(0), ijk[1] - 1);
+        const label hi1 = min(nc[1] - 1, ijk[1] + 1);
+        const label lo2 = max(label(0), ijk[2] - 1);
+        const label hi2 = min(nc[2] - 1, ijk[2] + 1);
         const vector& xi = x[i];
 
         for (label c2 = lo2; c2 <= hi2; ++c2)
@@ -156,6 +192,34 @@ Foam::label Foam::cpm::cellLinkedList::build
     }
 
     return -1;
+}
+
+
+void Foam::cpm::cellLinkedList::query
+(
+    const point& p,
+    const scalar radius,
+    const vectorField& x,
+    DynamicList<label>& result
+) const
+{
+    result.clear();
+    const scalar r2 = radius*radius;
+    const vector h(vector::one*radius*(1 + 1e-9));
+    visitBox
+    (
+        p - h,
+        p + h,
+        [&](const label j)
+        {
+            if (magSqr(space_.project(x[j] - p)) < r2)
+            {
+                result.append(j);
+            }
+            return false;
+        }
+    );
+    std::sort(result.begin(), result.end());
 }
 
 

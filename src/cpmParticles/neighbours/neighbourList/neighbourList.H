@@ -16,8 +16,7 @@ Description
     Every per-pair array of the operators (gradient and Laplacian weights)
     uses the same pair numbering k = offsets()[i] + n.
 
-SourceFiles
-    neighbourList.C
+    Header only: cellLinkedList::build() fills it.
 
 \*---------------------------------------------------------------------------*/
 

@@ -14,33 +14,26 @@ Description
              = C_out/r_e^D (r_e/r - 1)               r_c <= r <= r_e
              = 0                                     r > r_e
 
-    with r_c = 0.02 r_e. 3D (D = 3): C_in = 6 alpha_d, C_out = 3/(2 pi),
-    alpha_d = 78.1336 and sigma = 5.34e-4 (the paper's values).
-
-    2D (D = 2): C_in = alpha_d, C_out = 1/pi, so that the outer branch alone
-    integrates to one over the disc of radius r_e, as the 3D outer branch
-    does over the ball. alpha_d and sigma then follow from the two
-    conditions of Koh et al. (2013): continuity at r_c and partition of
-    unity (integral of w = 1, the Gaussian core carrying the same mass as
-    the outer branch would on r < r_c). Solving them (bisection, see
-    README) gives alpha_d = 55.7215, sigma = 1.25660e-3.
-
-    Note: the paper's 3D pair satisfies continuity at r_c to 0.1 % but puts
-    about three times the outer branch's mass into the core (integral of w
-    = 1.0024 instead of 1); the same two conditions would give alpha_d =
-    10.0953, sigma = 1.68196e-3 in 3D. The paper's values are kept as the
-    default (the issue asks for them); both can be set in the dictionary.
-    Only the self term w(0) and near-collisions (r < 0.042 L0) see the core.
+    with r_c = rcByRe r_e (0.02). 3D (D = 3): C_in = 6 alpha_d,
+    C_out = 3/(2 pi), alpha_d = 78.1336 and sigma = 5.34e-4 (the paper's
+    values). 2D (D = 2): C_in = alpha_d, C_out = 1/pi, and alpha_d =
+    55.7215, sigma = 1.25660e-3 from the two conditions of Koh et al.
+    (2013), continuity at r_c and unit integral. The paper's 3D pair meets
+    the second only to 0.24 %; it is kept as the default. Derivation and
+    figures: docs/densityWeight.md.
 
     The particle mass m = rho0/sum_j w(r_ij) is taken from an interior
     particle of the undisturbed lattice (Eq. 6).
 
 Usage
-    In constant/cpmProperties, all optional:
+    The optional sub-dictionary densityWeight of constant/cpmProperties
+    (r_e itself is given to the constructor: influenceRadius, read by the
+    solver):
     \table
-        Property        | Description                    | Default
-        influenceRadius | r_e in units of L0             | 2.1
-        densityWeight   | { alphaD ..; sigma ..; rcByRe ..; } | paper
+        Property | Description                  | Required | Default
+        alphaD   | alpha_d of Eq. (5), > 0      | no       | 78.1336 (3D), 55.7215 (2D)
+        sigma    | sigma of Eq. (5), > 0        | no       | 5.34e-4 (3D), 1.25660e-3 (2D)
+        rcByRe   | r_c/r_e, 0 < rcByRe < 1      | no       | 0.02
     \endtable
 
 SourceFiles
@@ -91,7 +84,12 @@ public:
 
         //- Construct from the influence radius r_e [m], the dimension and the
         //  optional densityWeight sub-dictionary of dict
-        densityWeight(const scalar re, const label nDims, const dictionary& dict);
+        densityWeight
+        (
+            const scalar re,
+            const label nDims,
+            const dictionary& dict
+        );
 
 
     // Member Functions

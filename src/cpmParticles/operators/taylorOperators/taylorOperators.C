@@ -56,7 +56,8 @@ inline void basis
     {
         const double h = d[0], k = d[1];
         double full[5] = {h, k, 0.5*h*h, 0.5*k*k, h*k};
-        for (int s = 0; s < N; ++s) P(s) = full[s];
+        // N is at most 5 in 2D (the 3D instantiations never get here)
+        for (int s = 0; s < N && s < 5; ++s) P(s) = full[s];
     }
 }
 
@@ -155,8 +156,8 @@ bool Foam::cpm::taylorOperators::fit
     // The pressure matrix needs a clearly negative diagonal -sum_j d_ij:
     // a stencil whose Laplacian weights nearly cancel gives a row that is
     // close to singular, and a pressure solve that "converges" to 1e16 Pa
-    // (measured after a wall impact in the 2D dam break). Such a stencil
-    // is rejected here and the next level is tried.
+    // (after a wall impact in the 2D dam break: docs/taylorOperators.md).
+    // Such a stencil is rejected here and the next level is tried.
     if (lap)
     {
         scalar sumL = 0;
@@ -197,16 +198,13 @@ Foam::cpm::taylorOperators::taylorOperators
     const dictionary* dPtr = dict.findDict("operators");
     if (dPtr)
     {
-        shift_ = shiftTypeNames.getOrDefault
+        shift_ = readChoice
         (
-            "gradientShift",
-            *dPtr,
-            shiftType::none
+            shiftTypeNames, *dPtr, "gradientShift", shiftType::none
         );
-        surfaceGradient_ = surfaceGradientTypeNames.getOrDefault
+        surfaceGradient_ = readChoice
         (
-            "freeSurfaceGradient",
-            *dPtr,
+            surfaceGradientTypeNames, *dPtr, "freeSurfaceGradient",
             surfaceGradientType::firstOrder
         );
         minRcond_ = dPtr->getOrDefault<scalar>("minRcond", minRcond_);
@@ -266,7 +264,8 @@ void Foam::cpm::taylorOperators::update
     }
 
     const bool threeD = (space_.nDims == 3);
-    const bool surfaceFirst = (surfaceGradient_ == surfaceGradientType::firstOrder);
+    const bool surfaceFirst =
+        (surfaceGradient_ == surfaceGradientType::firstOrder);
 
     label c0 = 0, c1 = 0, c2 = 0, c3 = 0, cs = 0;
 

@@ -22,68 +22,60 @@ Description
     them. Offsets are scaled by r_e before the fit so that the normal matrix
     is O(1) and its condition number means the same at every spacing.
 
-    The pressure gradient uses p_i' = min(p_j, j within r_e, i included),
-    Eq. (9). The shift adds (p_i - p_i') sum_j a_ij to the exact gradient:
-    nothing where the stencil is full and symmetric, a repulsive
-    regularisation where it is mildly irregular, but a force of the order
-    of the hydrostatic gradient itself where the stencil is one-sided. So
-    gradientShift minNeighbour (default) applies it only at particles off
-    the free surface whose neighbours are all off it too, and uses
-    p_i' = p_i at and next to the free surface. Measured on a tank at rest
-    (3D, L0 = 0.01 m, d = 0.15 m, dt = 2 ms, 0.1 s): U max 0.0019 m/s with
-    minNeighbour, 0.30 m/s with the shift everywhere (minNeighbourEverywhere,
-    the literal Eq. 9), 0.0019 m/s with none.
+    Pressure gradient, Eq. (9): gradientShift none (default) uses
+    f_i' = f_i; minNeighbourEverywhere the paper's f_i' = min(f_j, j within
+    r_e, i included); minNeighbour that minimum only at particles off the
+    free surface whose neighbours are all off it too (setShiftMask). The
+    paper's shift is not the default because, where the stencil is
+    one-sided, it adds a force of the order of the hydrostatic gradient.
 
-    Fallback. Where the normal matrix is singular or ill-conditioned (few or
+    Fallback: where the normal matrix is singular or ill-conditioned (few or
     coplanar neighbours: splashes, jets, corners) the stencil is reduced
     step by step, and each particle's level is kept:
       - full:     second order with cross terms (9 / 5 unknowns)
-      - reduced:  second order without the cross derivatives (6 / 4): the
-                  Laplacian stays consistent for fields without cross terms
-      - first:    linear fit (3 / 2): gradient only; the particle gets no
-                  Laplacian and the pressure equation treats it as a
-                  free-surface particle (p = 0)
-      - none:     fewer than nDims independent directions: zero gradient,
-                  the particle moves ballistically
-    A level is accepted when the Cholesky factorisation succeeds, its
-    reciprocal condition estimate is at least minRcond and, for the levels
-    with a Laplacian, the diagonal of the pressure row it makes,
-    sum_j d_ij, is at least minLaplacianDiagonal x 2 nDims/L0^2 (a stencil
-    whose Laplacian weights nearly cancel makes the pressure matrix close
-    to singular). The counts of each
-    level are reported every step.
+      - reduced:  without the cross derivatives (6 / 4)
+      - first:    linear fit (3 / 2): gradient only; no Laplacian, so the
+                  pressure equation treats the particle as Dirichlet (p = 0)
+      - none:     no gradient; the particle moves ballistically
+    A level is accepted when the particle has at least as many neighbours
+    as unknowns, the Cholesky factorisation succeeds, its reciprocal
+    condition estimate is at least minRcond and, for the levels with a
+    Laplacian, sum_j d_ij (the magnitude of the diagonal of the pressure
+    row it makes) is at least minLaplacianDiagonal x 2 nDims/L0^2: a stencil
+    whose Laplacian weights nearly cancel makes the pressure matrix close to
+    singular.
 
-    Free-surface particles are Dirichlet (p = 0) and need only a gradient.
-    Their stencil is one-sided, and there the second-order fit lets a slow
-    clustering instability of the surface layer grow; with
-    freeSurfaceGradient firstOrder (default) they get the linear fit
-    instead. Measured on a tank at rest (3D, L0 = 0.01 m, d = 0.3 m,
-    dt = 2 ms): largest displacement after 1 s 0.013 L0 with firstOrder,
-    0.41 L0 with full (the fit of Eq. 11 everywhere).
+    Free-surface particles are Dirichlet and need only a gradient; with
+    freeSurfaceGradient firstOrder (default) they get the linear fit only
+    (their one-sided second-order fit lets the surface layer cluster).
+    Every linear fit needs minLinearFitNeighbours neighbours (default
+    2 nDims, twice its unknowns): with fewer the plane through a few
+    pressures amplifies their errors, so such spray particles get no
+    gradient (level none) and fly ballistically.
 
-    Spray. The linear fit (free-surface particles, and the first-order
-    fallback) needs at least minLinearFitNeighbours neighbours (default
-    2 nDims: twice its unknowns); a particle with fewer gets no pressure
-    gradient and flies ballistically. With as many neighbours as unknowns
-    the fit is a plane through three pressures and amplifies any error in
-    them: in the sloshingTank3D tutorial a droplet of two particles on the
-    upper chamfer (one fluid and two wall neighbours, the walls' pressures
-    extrapolated) went from 29 g to 184 g to 1,000 g in three steps and
-    stopped the run on the speed limit at 12.4 s; with the threshold it
-    runs its 40 s.
+    Measurements behind these choices: docs/taylorOperators.md.
 
 Usage
-    In constant/cpmProperties:
+    The optional sub-dictionary operators of constant/cpmProperties:
     \verbatim
     operators
     {
-        gradientShift   minNeighbour;   // minNeighbour | minNeighbourEverywhere | none
-        freeSurfaceGradient firstOrder; // firstOrder | full
-        minRcond        1e-6;           // fallback threshold
-        minLinearFitNeighbours 6;       // default 2 nDims; fewer: ballistic
-        minLaplacianDiagonal 0.1;       // fallback threshold, units 2 nDims/L0^2 (lattice: 0.40-0.45)
+        gradientShift           none;
+        freeSurfaceGradient     firstOrder;
+        minRcond                1e-6;
+        minLinearFitNeighbours  6;      // 3D default (2 nDims)
+        minLaplacianDiagonal    0.1;
     }
     \endverbatim
+
+    \table
+        Property               | Description                        | Required | Default
+        gradientShift          | none, minNeighbour or minNeighbourEverywhere | no | none
+        freeSurfaceGradient    | firstOrder or full                 | no       | firstOrder
+        minRcond               | smallest accepted reciprocal condition estimate, 0 < minRcond < 1 | no | 1e-6
+        minLinearFitNeighbours | fewest neighbours of a linear fit, >= nDims | no | 2 nDims
+        minLaplacianDiagonal   | smallest accepted sum_j d_ij in units of 2 nDims/L0^2, >= 0 (full lattice: 0.40-0.45) | no | 0.1
+    \endtable
 
 SourceFiles
     taylorOperators.C

@@ -37,6 +37,12 @@ Description
     printed by the caller in the usual format "GMRES:  Solving for p,
     Initial residual = ..., Final residual = ..., No Iterations N".
 
+    The caller decides what follows: cpmSloshFoam repeats a solve that did
+    not converge with the solver of the entry fallback of solvers.p (a
+    solver name or sub-dictionary; default direct, none when the solver is
+    direct itself) and stops the run only if that fails too, or at once
+    with 'fallback none;'. Comparison of the solvers: docs/linearSolvers.md.
+
 Usage
     Entries read by every solver (the solver-specific ones are listed in
     each solver's header):

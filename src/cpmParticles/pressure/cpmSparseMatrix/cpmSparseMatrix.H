@@ -9,8 +9,9 @@ Class
 
 Description
     Square sparse matrix in compressed-row (CSR) form, the storage of the
-    pressure Poisson equation. Columns within a row are sorted; the diagonal
-    entry of every row is stored (it may be zero only for an empty row).
+    pressure Poisson equation. Columns within a row are sorted; every
+    non-empty row must hold its diagonal entry (finalise() stops with a
+    FatalError otherwise), an empty row has none (diagPos -1).
 
     Filled row by row in two passes (count, then fill) by the assembly; the
     storage only grows, so that re-assembling every step allocates nothing
@@ -53,7 +54,7 @@ class cpmSparseMatrix
         //- Value of each entry
         DynamicList<scalar> vals_;
 
-        //- Position of the diagonal entry of each row
+        //- Position of the diagonal entry of each row (-1: empty row)
         DynamicList<label> diagPos_;
 
 

@@ -9,9 +9,12 @@ Class
 
 Description
     Sparse direct LU solution of the pressure Poisson system with
-    SuiteSparse: UMFPACK (multifrontal, with iterative refinement) or KLU
-    (left-looking, BTF + AMD ordering; usually faster for the small,
-    well-ordered particle matrices).
+    SuiteSparse: UMFPACK (multifrontal, with iterative refinement; the
+    default) or KLU (left-looking, BTF + AMD ordering). On the 3D 20^3 test
+    system of testLinearSolvers UMFPACK was the faster of the two; both are
+    far slower than the preconditioned Krylov solvers, so the direct solver
+    is the robust fallback rather than the first choice (figures:
+    docs/linearSolvers.md).
 
     The CSR arrays of cpmSparseMatrix are, read as compressed columns, the
     matrix A^T; the solvers are therefore asked for the transposed solve,

@@ -8,6 +8,38 @@ License
 
 #include "pressureEquation.H"
 
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+const Foam::Enum<Foam::cpm::pressureEquation::wallExtrapolation>
+Foam::cpm::pressureEquation::wallExtrapolationNames
+({
+    { wallExtrapolation::fluidAcceleration, "fluidAcceleration" },
+    { wallExtrapolation::wallAcceleration, "wallAcceleration" },
+});
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::cpm::pressureEquation::pressureEquation
+(
+    const spaceInfo& space,
+    const dictionary& cpmDict
+)
+:
+    pressureEquation
+    (
+        space,
+        readChoice
+        (
+            wallExtrapolationNames,
+            cpmDict,
+            "wallPressureExtrapolation",
+            wallExtrapolation::fluidAcceleration
+        )
+    )
+{}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::cpm::pressureEquation::assemble
@@ -21,11 +53,13 @@ void Foam::cpm::pressureEquation::assemble
     const scalarField& source,
     const scalar rho0,
     const vector& g,
-    const vectorField& wallAcc,
-    const vectorField* fluidAcc,
-    const vectorField* wallNormal
+    const vectorField& a,
+    const vectorField& wallNormal
 )
 {
+    const bool alongFluid =
+        (extrapolation_ == wallExtrapolation::fluidAcceleration);
+
     const label n = x.size();
     rowOf_.resize(n);
 
@@ -45,15 +79,8 @@ void Foam::cpm::pressureEquation::assemble
         }
         else
         {
-            for (label k = nbr.begin(i); k < nbr.end(i); ++k)
-            {
-                if (kind[nbr[k]] == FLUID)
-                {
-                    row = true;
-                    ++nWallRows_;
-                    break;
-                }
-            }
+            row = wetWall(i, kind, nbr);
+            if (row) ++nWallRows_;
         }
         rowOf_[i] = row ? particleOf_.size() : -1;
         if (row) particleOf_.append(i);
@@ -119,7 +146,7 @@ void Foam::cpm::pressureEquation::assemble
         else
         {
             // One pass: raw weights into the row, scaled by 1/sum W after
-            const vector ga(g - wallAcc[i]);
+            const vector ga(g - a[i]);
             scalar sumW = 0;
             scalar rhs = 0;
             const label first = e;
@@ -129,11 +156,11 @@ void Foam::cpm::pressureEquation::assemble
                 if (kind[j] != FLUID) continue;
                 const scalar W = weight(mag(x[j] - x[i]));
                 sumW += W;
-                if (fluidAcc)
+                if (alongFluid)
                 {
-                    const vector& nw = (*wallNormal)[i];
-                    const vector& af = (*fluidAcc)[j];
-                    const vector G(g - af + ((af - wallAcc[i]) & nw)*nw);
+                    const vector& nw = wallNormal[i];
+                    const vector& af = a[j];
+                    const vector G(g - af + ((af - a[i]) & nw)*nw);
                     rhs += W*(G & (x[i] - x[j]));
                 }
                 else
@@ -160,7 +187,11 @@ void Foam::cpm::pressureEquation::assemble
 
     A_.finalise();
 
-    pinFloatingBlocks(x, kind, nbr);
+    const scalar gMag = mag(g);
+    pinFloatingBlocks
+    (
+        x, kind, nbr, gMag > 0 ? vector(-g/gMag) : vector(0, 0, 1)
+    );
 }
 
 
@@ -168,7 +199,8 @@ void Foam::cpm::pressureEquation::pinFloatingBlocks
 (
     const vectorField& x,
     const UList<label>& kind,
-    const neighbourList& nbr
+    const neighbourList& nbr,
+    const vector& up
 )
 {
     // A block of unknowns that touches no Dirichlet particle (liquid shut
@@ -239,7 +271,7 @@ void Foam::cpm::pressureEquation::pinFloatingBlocks
             if
             (
                 kind[i] == FLUID
-             && (top < 0 || x[i].z() > x[particleOf_[top]].z())
+             && (top < 0 || (x[i] & up) > (x[particleOf_[top]] & up))
             )
             {
                 top = queue_[q];
@@ -252,58 +284,6 @@ void Foam::cpm::pressureEquation::pinFloatingBlocks
             if (cols[e] != top) vals[e] = 0;
         }
         b_[top] = 0;
-    }
-}
-
-
-void Foam::cpm::pressureEquation::densitySource
-(
-    const scalarField& rhoStar,
-    const scalar rho0,
-    const scalar dt,
-    scalarField& source
-)
-{
-    const label n = rhoStar.size();
-    source.resize(n);
-    const scalar invDt2 = 1.0/(dt*dt);
-
-    #pragma omp parallel for schedule(static)
-    for (label i = 0; i < n; ++i)
-    {
-        source[i] = rhoStar[i]*invDt2*(rho0 - rhoStar[i])/rho0;
-    }
-}
-
-
-void Foam::cpm::pressureEquation::incrementalSource
-(
-    const scalarField& rhoStar,
-    const scalarField& rhoN,
-    const scalar rho0,
-    const scalar gamma,
-    const scalar dt,
-    scalarField& source
-)
-{
-    // Eq. (3) asks every step for the whole of rho0 - rho*, so a density
-    // error that one step cannot remove - the kernel truncated next to the
-    // surface, a particle squeezed at a wall - is corrected again in every
-    // step, and the velocity it costs grows as 1/dt (measured: halving dt in
-    // the forced-sway case doubled the surface noise). Here only the
-    // compression of this step's predictor is removed in full.
-    const label n = rhoStar.size();
-    source.resize(n);
-    const scalar invDt2 = 1.0/(dt*dt);
-
-    #pragma omp parallel for schedule(static)
-    for (label i = 0; i < n; ++i)
-    {
-        source[i] = rhoStar[i]*invDt2*
-        (
-            (rhoN[i] - rhoStar[i])/rhoN[i]
-          + gamma*(rho0 - rhoN[i])/rho0
-        );
     }
 }
 

@@ -8,55 +8,40 @@ Class
     Foam::cpm::pressureEquation
 
 Description
-    The pressure Poisson equation of the corrector step, paper Eq. (3),
-
-        lap p_i = rho*_i/dt^2 (rho0 - rho*_i)/rho0,
-
-    assembled as one sparse system over the fluid particles that have a
-    Laplacian stencil and are not on the free surface, and the wall
-    particles next to fluid. Free-surface, isolated and first-order-only
-    fluid particles are Dirichlet, p = 0, and leave the system.
+    The pressure Poisson equation of the corrector step, assembled as one
+    sparse system over the fluid particles that have a Laplacian stencil
+    and are not on the free surface, and the wall particles next to fluid
+    (wetWall). Free-surface, isolated and first-order-only fluid particles
+    are Dirichlet, p = 0, and leave the system. The source per particle
+    comes from the pressureSource model.
 
     Wall particles (generalised wall condition, Adami, Hu & Adams 2012,
     J. Comput. Phys. 231:7057, Eq. 27) take part implicitly:
 
         p_w = sum_f W_wf p_f / sum_f W_wf
-            + rho0 (g - a_w) . sum_f W_wf (x_w - x_f) / sum_f W_wf,
+            + rho0 G . sum_f W_wf (x_w - x_f) / sum_f W_wf,
 
-    over the fluid neighbours f of w, W the density weight of Eq. (5) and
-    a_w the wall's acceleration. The wall pressure is thus the fluid's,
-    extrapolated along the hydrostatic gradient of the accelerated frame,
-    so the Taylor gradient at a fluid particle next to a wall sees a
-    pressure field that is consistent to first order across the wall:
-    hydrostatics is exact, and fluid pressed against a wall raises its own
-    density and pressure and is pushed back, which stops penetration.
-
-    With the fluid's accelerations a_f (of the last step) and the wall
-    normals n_w given (cpmProperties 'wallPressureExtrapolation
-    fluidAcceleration', the default), the gradient along the wall is the
-    fluid's own, from Euler's equation grad p = rho (g - a), and only the
-    normal part is the wall condition:
-
-        (g - a_w) -> (g - a_f) + ((a_f - a_w) . n_w) n_w.
-
-    Why: the offsets x_w - x_f also run along the wall (at a contact line
-    all fluid neighbours lie below the wall particle), where Adami's form
-    imposes the hydrostatic gradient of the tank frame and so holds the
-    liquid next to the wall back from accelerating vertically. Measured in
-    the 2D forced sway (tests/pending/forcedSway2D): the first column of
-    liquid lagged the rest and fell back in one piece, launching short
-    waves; the wall-gauge error in the first period fell from 6.6 % / 9.7 %
-    to 2.0 % / 2.3 %. The normal part must stay the wall's: with a_f in
-    full the feedback through the floor blew the run up within 0.6 s.
-    Solving the wall rows together with the fluid ones (rather than
-    extrapolating after the solve) keeps this consistent within the step.
-    Wall rows are scaled by 1/L0^2 to match the fluid rows.
+    over the fluid neighbours f of w, W the density weight of Eq. (5):
+    the fluid's pressure extrapolated with Euler's grad p = rho G. With
+    wallPressureExtrapolation fluidAcceleration (default), G = (g - a_f)
+    + ((a_f - a_w) . n_w) n_w: along the wall the fluid neighbour's own
+    acceleration of the last step, normal to it the wall's (the offsets
+    x_w - x_f also run along the wall, where the wall's acceleration would
+    hold the liquid at the wall back); with wallAcceleration (Adami's
+    form) G = g - a_w. Wall rows are scaled by 1/L0^2 to match the fluid
+    rows. Measurements behind these choices: docs/pressureEquation.md.
 
     A block of unknowns with no Dirichlet neighbour (liquid shut in by
-    walls, no free-surface particle: a pocket in a corner, a drop under the
-    ceiling) would make the matrix singular; it gets p = 0 at its highest
-    fluid particle (measured: the 3D dam break hit this at t = 0.326 s,
-    after the jet reached the ceiling, and GMRES and UMFPACK both failed).
+    walls: a pocket in a corner, a drop under the ceiling) would make the
+    matrix singular; it gets p = 0 at its highest fluid particle (highest
+    against gravity).
+
+Usage
+    In constant/cpmProperties:
+    \table
+        Property                  | Description          | Required | Default
+        wallPressureExtrapolation | fluidAcceleration or wallAcceleration | no | fluidAcceleration
+    \endtable
 
 SourceFiles
     pressureEquation.C
@@ -71,6 +56,7 @@ SourceFiles
 #include "taylorOperators.H"
 #include "densityWeight.H"
 #include "boolList.H"
+#include "Enum.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -85,9 +71,25 @@ namespace cpm
 
 class pressureEquation
 {
+public:
+
+    //- How the wall rows extrapolate the fluid's pressure (Description)
+    enum class wallExtrapolation
+    {
+        fluidAcceleration,
+        wallAcceleration
+    };
+
+    static const Enum<wallExtrapolation> wallExtrapolationNames;
+
+
+private:
+
     // Private Data
 
         const spaceInfo& space_;
+
+        const wallExtrapolation extrapolation_;
 
         cpmSparseMatrix A_;
 
@@ -116,12 +118,13 @@ class pressureEquation
     // Private Member Functions
 
         //- Give every block of unknowns without a Dirichlet neighbour
-        //  p = 0 at its highest fluid particle
+        //  p = 0 at its highest fluid particle along up
         void pinFloatingBlocks
         (
             const vectorField& x,
             const UList<label>& kind,
-            const neighbourList& nbr
+            const neighbourList& nbr,
+            const vector& up
         );
 
 
@@ -129,21 +132,54 @@ public:
 
     // Constructors
 
-        explicit pressureEquation(const spaceInfo& space)
+        explicit pressureEquation
+        (
+            const spaceInfo& space,
+            const wallExtrapolation extrapolation =
+                wallExtrapolation::fluidAcceleration
+        )
         :
             space_(space),
+            extrapolation_(extrapolation),
             nFluidRows_(0),
             nWallRows_(0),
             nPinned_(0)
         {}
 
+        //- Read entry wallPressureExtrapolation of the CPM dictionary
+        pressureEquation(const spaceInfo& space, const dictionary& cpmDict);
+
 
     // Member Functions
 
+        //- Whether the wall rows need the walls' normals
+        bool needsWallNormals() const
+        {
+            return extrapolation_ == wallExtrapolation::fluidAcceleration;
+        }
+
+        wallExtrapolation extrapolation() const { return extrapolation_; }
+
+        //- A wall particle takes part (has a row) when it has a fluid
+        //  neighbour: the rule for every user of wall pressures
+        static bool wetWall
+        (
+            const label i,
+            const UList<label>& kind,
+            const neighbourList& nbr
+        )
+        {
+            for (label k = nbr.begin(i); k < nbr.end(i); ++k)
+            {
+                if (kind[nbr[k]] == FLUID) return true;
+            }
+            return false;
+        }
+
         //- Assemble lap p = source (per particle, fluid rows) for the
-        //  current positions. fluidAcc and wallNormal (both or neither,
-        //  per particle): the fluid's acceleration and the walls' normals
-        //  for the wall rows (see Description)
+        //  current positions. a: per particle, the wall's acceleration for
+        //  wall particles and the last step's for fluid ones; wallNormal:
+        //  per particle, read only with fluidAcceleration extrapolation
         void assemble
         (
             const vectorField& x,
@@ -155,31 +191,8 @@ public:
             const scalarField& source,
             const scalar rho0,
             const vector& g,
-            const vectorField& wallAcc,
-            const vectorField* fluidAcc = nullptr,
-            const vectorField* wallNormal = nullptr
-        );
-
-        //- The source of Eq. (3): rho*/dt^2 (rho0 - rho*)/rho0
-        static void densitySource
-        (
-            const scalarField& rhoStar,
-            const scalar rho0,
-            const scalar dt,
-            scalarField& source
-        );
-
-        //- The incremental source: rho*/dt^2 [(rho^n - rho*)/rho^n
-        //  + gamma (rho0 - rho^n)/rho0]: the compression of this step's
-        //  predictor in full, the share gamma of the accumulated error
-        static void incrementalSource
-        (
-            const scalarField& rhoStar,
-            const scalarField& rhoN,
-            const scalar rho0,
-            const scalar gamma,
-            const scalar dt,
-            scalarField& source
+            const vectorField& a,
+            const vectorField& wallNormal
         );
 
         //- Solve with the previous pressure as the initial guess; p of

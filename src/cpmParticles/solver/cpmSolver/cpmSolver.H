@@ -8,44 +8,31 @@ Class
     Foam::cpm::cpmSolver
 
 Description
-    The Consistent Particle Method of Luo, Koh & Bai (paper Section 2):
-    reads the case, owns the particles and every model, and advances one
-    time step with the predictor-corrector scheme of Section 2.1:
+    The Consistent Particle Method of Luo, Koh & Bai: owns the particles
+    and the models and advances one time step with the predictor-corrector
+    scheme of the paper's Section 2.1:
 
+      0. walls to the tank's pose at the new time (tankWalls)
       1. predictor: v* = v + dt (g + nu lap v), x* = x + dt v*
          (nu lap v from the previous step's operators; off when nu = 0)
       2. neighbours at x* (cell-linked list, radius r_e)
       3. density rho* (Eq. 4), free-surface recognition (Section 2.3)
       4. Taylor operators at x* (Eqs. 7-11)
-      5. pressure Poisson equation (Eq. 3, or the incremental source) with
-         wall particles implicit
+      5. pressure Poisson equation with wall particles implicit
+         (pressureStep)
       6. corrector: v = v* - dt/rho0 grad p, x = x* - dt^2/rho0 grad p
-      7. collision of pairs closer than L0/2 (particleCollision; optional)
-      8. particle shifting against disorder (particleShifting; optional)
+      7. collision of pairs that came too close (particleCollision)
+      8. particle shifting against disorder (particleShifting)
+      9. wall guard (tankWalls) and trouble detection (cpmDiagnostics)
 
-    Numerical trouble (non-finite values, a fluid particle outside the
-    tank, a runaway particle, a pressure solve that does not converge) is
-    detected every step; evolve() then returns false with the step, time
-    and particle in troubleMessage().
+    The case description is the registered cpmSettings. evolve() returns
+    false on numerical trouble, with the step, time and particle in
+    troubleMessage().
 
 Usage
-    Dictionaries read (see README):
-    \table
-        File                          | Entries
-        constant/transportProperties  | rho, nu
-        constant/g                    | value
-        constant/cpmProperties        | dimensions, planeNormal, spacing,
-                                        influenceRadius, wallLayers,
-                                        freeSurface{}, operators{},
-                                        densityWeight{}, collision{},
-                                        shifting{}, pressureSource,
-                                        densityRelaxation,
-                                        wallPressureExtrapolation,
-                                        clampNegativePressure
-        constant/tankProperties       | tank{}, fluid{}
-        system/fvSolution             | solvers{p{}}
-        system/controlDict            | adjustTimeStep, maxCo, maxDeltaT
-    \endtable
+    Dictionaries: see cpmSettings, tankWalls, pressureStep and the models;
+    constant/cpmProperties also holds freeSurface{}, operators{},
+    densityWeight{}, collision{} and shifting{}.
 
 SourceFiles
     cpmSolver.C
@@ -55,24 +42,17 @@ SourceFiles
 #ifndef cpm_cpmSolver_H
 #define cpm_cpmSolver_H
 
-#include "cpmTypes.H"
+#include "cpmSettings.H"
+#include "cpmCloudFields.H"
+#include "tankWalls.H"
 #include "cellLinkedList.H"
 #include "densityWeight.H"
 #include "taylorOperators.H"
 #include "freeSurfaceModel.H"
-#include "pressureEquation.H"
+#include "pressureStep.H"
 #include "particleCollision.H"
 #include "particleShifting.H"
-#include "cpmLinearSolver.H"
-#include "tankShape.H"
-#include "tankSolid.H"
-#include "fluidRegion.H"
-#include "cpmCloudFields.H"
-#include "tankMotion.H"
-#include "tankOutlineMesh.H"
-#include "IOdictionary.H"
-#include "uniformDimensionedFields.H"
-#include <chrono>
+#include "cpmDiagnostics.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -87,58 +67,18 @@ namespace cpm
 
 class cpmSolver
 {
-public:
-
-    //- Wall-clock seconds of the parts of a step
-    struct timings
-    {
-        scalar neighbours = 0;
-        scalar operators = 0;
-        scalar freeSurface = 0;
-        scalar pressure = 0;
-        scalar update = 0;
-    };
-
-
-private:
-
     // Private Data
 
         Time& runTime_;
 
-        IOdictionary cpmDict_;
-        IOdictionary tankDict_;
-        IOdictionary transportDict_;
-        IOdictionary solutionDict_;
-        uniformDimensionedVectorField g_;
+        const cpmSettings& settings_;
 
-        spaceInfo space_;
+        const spaceInfo& space_;
 
-        scalar rho0_;
-        scalar nu_;
+        //- The particles (registered for output), fluid first
+        cpmCloudFields cloud_;
 
-        //- Influence radius [m]
-        scalar re_;
-
-        label nWallLayers_;
-
-        autoPtr<tankShape> tank_;
-
-        //- The tank's walls at the current pose, for the free-surface test
-        autoPtr<tankSolid> walls_;
-
-        autoPtr<fluidRegion> fluid_;
-
-        //- Tank kinematics from constant/dynamicMeshDict (registered)
-        const tankMotion& motion_;
-
-        //- Wall particle positions in the tank frame
-        pointField x0Wall_;
-
-        //- Wall normals (into the wall), tank frame (per wall particle)
-        //  and global (per particle, zero for fluid)
-        vectorField n0Wall_;
-        vectorField nWall_;
+        tankWalls walls_;
 
         densityWeight weight_;
 
@@ -152,64 +92,16 @@ private:
 
         autoPtr<freeSurfaceModel> freeSurface_;
 
-        pressureEquation ppe_;
+        pressureStep pressure_;
 
-        particleCollision collision_;
+        autoPtr<particleCollision> collision_;
 
-        particleShifting shifting_;
+        autoPtr<particleShifting> shifting_;
 
-        //- Pressure source: Eq. (3) (false), or incremental: the
-        //  compression of this step's predictor, rho^n -> rho*, plus
-        //  densityRelaxation_ x the accumulated error rho0 - rho^n
-        bool incrementalSource_;
-
-        //- Share of the accumulated density error corrected per step
-        //  (incremental source only)
-        scalar densityRelaxation_;
-
-        //- Wall pressure extrapolated along the wall with the fluid's own
-        //  acceleration, normal to it with the wall's (true), or with the
-        //  wall's in every direction (Adami et al.; see pressureEquation)
-        bool wallFluidAcc_;
-
-        //- Cut negative fluid pressure at zero after the solve
-        bool clampNegative_;
-
-        autoPtr<cpmLinearSolver> pSolver_;
-
-        //- Solver tried when pSolver_ does not converge (entry fallback
-        //  of solvers.p: default direct, none to switch it off)
-        autoPtr<cpmLinearSolver> pFallback_;
-
-        //- Number of solves that needed the fallback
-        label nFallbackSolves_;
-
-        //- The particles (registered for output)
-        cpmCloudFields cloud_;
-
-        // Work arrays (grown, never shrunk)
-
-            boolList isFree_;
-            scalarField rhoN_;
-            vectorField Ustar_;
-            vectorField U0_;
-            scalarField source_;
-            scalarField pOld_;
-            pointField xWallNew_;
-            vectorField UWallNew_;
-            vectorField AWallNew_;
-            pointField xTank_;
-            vectorField URigid_;
-            vectorField ARigid_;
-            pointField xDummy_;
-            vectorField URelTank_;
-            pointField xTankReflected_;
+        cpmDiagnostics diagnostics_;
 
         label nFluid_;
         label nIsolated_;
-
-        //- Fluid particles put back through a wall face in the last step
-        label nReflected_;
 
         //- Fluid particles whose velocity the collision model changed
         label nCollided_;
@@ -217,60 +109,36 @@ private:
         //- Largest particle shift of the last step [m]
         scalar maxShift_;
 
-        //- Largest |a - g| of a fluid particle in the last step, and which
-        scalar maxAcc_;
-        label maxAccParticle_;
+        // Work arrays (grown, never shrunk)
 
-        //- Fluid speed taken as a blow-up [m/s] (entry speedLimit)
-        scalar speedLimit_;
-        label stepIndex_;
-
-        bool adjustTimeStep_;
-        scalar maxCo_;
-        scalar maxDeltaT_;
-
-        timings timings_;
-
-        string trouble_;
+            boolList isFree_;
+            vectorField Ustar_;
+            vectorField U0_;
 
 
     // Private Member Functions
 
-        //- Read and check a positive scalar
-        static scalar readPositive(const dictionary& dict, const word& key);
-
-        //- The space (dimension, plane, L0) and the influence radius [m]
-        //  from cpmProperties; returns r_e (the members that follow
-        //  space_ in the class need both at construction)
-        static scalar readSpace(const dictionary& dict, spaceInfo& space);
-
-        //- Create the particles from the tank and fluid region
+        //- Create the particles from the tank and fluid region, with the
+        //  hydrostatic pressure as the first solve's initial guess
         void generateParticles();
 
-        //- Neighbours, density, free surface and operators at the current
-        //  positions; false on a runaway particle
+        //- Number of fluid particles; FatalError unless they come first
+        label countFluid() const;
+
+        //- Log the active models
+        void writeInfo() const;
+
+        //- Step 1
+        void predictor(const scalar dt);
+
+        //- Steps 2-4 at the current positions; false on a runaway particle
         bool updateGeometry();
 
-        //- Non-finite values, fluid outside the tank; false on trouble
+        //- Step 6, and the step's acceleration a = (U - U^n)/dt
+        void corrector(const scalar dt);
+
+        //- Step 9: trouble checks around the wall guard; false on trouble
         bool checkState();
-
-        //- Record trouble at particle i
-        void setTrouble(const string& what, const label i);
-
-        //- Write constant/polyMesh and case.foam if not there
-        void writeOutline() const;
-
-        //- Wall particles to the tank pose at time t (positions, velocity,
-        //  acceleration for the wall pressure condition)
-        void moveWalls(const scalar t);
-
-        //- Moving tank: fluid positions in the tank frame into xTank_ and
-        //  the rigid-body velocity of the tank at them into URigid_ (at
-        //  rest the tank frame is the global one and nothing is done)
-        void fluidInTankFrame(const scalar t);
-
-        //- Elapsed seconds since t0, and reset t0
-        static scalar lap(std::chrono::steady_clock::time_point& t0);
 
 
 public:
@@ -293,12 +161,18 @@ public:
         bool evolve();
 
         //- The trouble found by the last evolve()
-        const string& troubleMessage() const { return trouble_; }
+        const string& troubleMessage() const
+        {
+            return diagnostics_.troubleMessage();
+        }
 
         const cpmCloudFields& cloud() const { return cloud_; }
         const spaceInfo& space() const { return space_; }
         label nFluid() const { return nFluid_; }
-        const timings& lastTimings() const { return timings_; }
+        const cpmDiagnostics::timings& lastTimings() const
+        {
+            return diagnostics_.time();
+        }
 
         //- Largest fluid particle speed
         scalar maxFluidSpeed() const;

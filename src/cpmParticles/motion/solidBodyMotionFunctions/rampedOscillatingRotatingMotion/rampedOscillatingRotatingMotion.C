@@ -7,6 +7,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "rampedOscillatingRotatingMotion.H"
+#include "cpmTypes.H"
 #include "addToRunTimeSelectionTable.H"
 #include "unitConversion.H"
 #include "Vector2D.H"
@@ -26,6 +27,18 @@ namespace solidBodyMotionFunctions
     );
 }
 }
+
+const Foam::Enum
+<
+    Foam::solidBodyMotionFunctions::rampedOscillatingRotatingMotion::
+    rotationOrderType
+>
+Foam::solidBodyMotionFunctions::rampedOscillatingRotatingMotion::
+rotationOrderTypeNames
+({
+    { rotationOrderType::xyz, "xyz" },
+    { rotationOrderType::yxz, "yxz" },
+});
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -128,7 +141,6 @@ bool Foam::solidBodyMotionFunctions::rampedOscillatingRotatingMotion::read
     rollPhase_ = d.getOrDefault<scalar>("rollPhase", 0);
     pitchPhase_ = d.getOrDefault<scalar>("pitchPhase", 0);
     rampTime_ = d.getOrDefault<scalar>("rampTime", 0);
-    const word order(d.getOrDefault<word>("rotationOrder", "xyz"));
 
     if (rollOmega_ < 0 || pitchOmega_ < 0)
     {
@@ -154,20 +166,14 @@ bool Foam::solidBodyMotionFunctions::rampedOscillatingRotatingMotion::read
             << radToDeg(rollAmplitude_) << " and "
             << radToDeg(pitchAmplitude_) << exit(FatalIOError);
     }
-    if (order == "xyz")
-    {
-        xFirst_ = true;
-    }
-    else if (order == "yxz")
-    {
-        xFirst_ = false;
-    }
-    else
-    {
-        FatalIOErrorInFunction(d)
-            << "entry 'rotationOrder' must be xyz (Q = Rx Ry) or yxz "
-            << "(Q = Ry Rx), not " << order << exit(FatalIOError);
-    }
+    xFirst_ =
+    (
+        cpm::readChoice
+        (
+            rotationOrderTypeNames, d, "rotationOrder", rotationOrderType::xyz
+        )
+     == rotationOrderType::xyz
+    );
 
     return true;
 }

@@ -75,6 +75,7 @@ SourceFiles
 #include "solidBodyMotionFunction.H"
 #include "quaternion.H"
 #include "point.H"
+#include "Enum.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -91,6 +92,16 @@ class rampedOscillatingRotatingMotion
 :
     public solidBodyMotionFunction
 {
+public:
+
+    //- rotationOrder: Q = Rx Ry (xyz) or Q = Ry Rx (yxz)
+    enum class rotationOrderType { xyz, yxz };
+
+    static const Enum<rotationOrderType> rotationOrderTypeNames;
+
+
+private:
+
     // Private Data
 
         //- Pivot

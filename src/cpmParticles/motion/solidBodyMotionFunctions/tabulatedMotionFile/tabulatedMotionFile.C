@@ -7,6 +7,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "tabulatedMotionFile.H"
+#include "cpmTypes.H"
 #include "addToRunTimeSelectionTable.H"
 #include "unitConversion.H"
 #include "IFstream.H"
@@ -30,6 +31,53 @@ namespace solidBodyMotionFunctions
     );
 }
 }
+
+const Foam::Enum
+<
+    Foam::solidBodyMotionFunctions::tabulatedMotionFile::angleUnitType
+>
+Foam::solidBodyMotionFunctions::tabulatedMotionFile::angleUnitTypeNames
+({
+    { angleUnitType::degrees, "degrees" },
+    { angleUnitType::radians, "radians" },
+});
+
+const Foam::Enum
+<
+    Foam::solidBodyMotionFunctions::tabulatedMotionFile::lengthUnitType
+>
+Foam::solidBodyMotionFunctions::tabulatedMotionFile::lengthUnitTypeNames
+({
+    { lengthUnitType::m, "m" },
+    { lengthUnitType::dm, "dm" },
+    { lengthUnitType::cm, "cm" },
+    { lengthUnitType::mm, "mm" },
+});
+
+// The names must stay the axis letters: read() takes the axes from them
+const Foam::Enum
+<
+    Foam::solidBodyMotionFunctions::tabulatedMotionFile::rotationOrderType
+>
+Foam::solidBodyMotionFunctions::tabulatedMotionFile::rotationOrderTypeNames
+({
+    { rotationOrderType::xyz, "xyz" },
+    { rotationOrderType::xzy, "xzy" },
+    { rotationOrderType::yxz, "yxz" },
+    { rotationOrderType::yzx, "yzx" },
+    { rotationOrderType::zxy, "zxy" },
+    { rotationOrderType::zyx, "zyx" },
+});
+
+const Foam::Enum
+<
+    Foam::solidBodyMotionFunctions::tabulatedMotionFile::interpolationType
+>
+Foam::solidBodyMotionFunctions::tabulatedMotionFile::interpolationTypeNames
+({
+    { interpolationType::spline, "spline" },
+    { interpolationType::linear, "linear" },
+});
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -224,7 +272,10 @@ Foam::solidBodyMotionFunctions::tabulatedMotionFile::values
     const scalar t = min(max(tIn, t0), t1);
 
     const label n = times_.size();
-    label i = label(std::upper_bound(times_.cbegin(), times_.cend(), t) - times_.cbegin()) - 1;
+    label i = label
+    (
+        std::upper_bound(times_.cbegin(), times_.cend(), t) - times_.cbegin()
+    ) - 1;
     i = min(max(i, 0), n - 2);
 
     const scalar h = times_[i + 1] - times_[i];
@@ -287,18 +338,15 @@ bool Foam::solidBodyMotionFunctions::tabulatedMotionFile::read
     file_ = d.get<fileName>("file").expand();
     CofG_ = d.get<vector>("CofG");
 
-    const word angleUnits(d.getOrDefault<word>("angleUnits", "degrees"));
-    scalar angleScale = 1;
-    if (angleUnits == "degrees")
-    {
-        angleScale = degToRad();
-    }
-    else if (angleUnits != "radians")
-    {
-        FatalIOErrorInFunction(d)
-            << "entry 'angleUnits' must be degrees or radians, not "
-            << angleUnits << exit(FatalIOError);
-    }
+    const angleUnitType angleUnits
+    (
+        cpm::readChoice
+        (
+            angleUnitTypeNames, d, "angleUnits", angleUnitType::degrees
+        )
+    );
+    const scalar angleScale =
+        (angleUnits == angleUnitType::degrees ? degToRad() : 1);
 
     scalar lengthScale = 1;
     if (d.found("lengthScale"))
@@ -319,55 +367,42 @@ bool Foam::solidBodyMotionFunctions::tabulatedMotionFile::read
     }
     else
     {
-        const word lengthUnits(d.getOrDefault<word>("lengthUnits", "m"));
-        if (lengthUnits == "m") lengthScale = 1;
-        else if (lengthUnits == "dm") lengthScale = 0.1;
-        else if (lengthUnits == "cm") lengthScale = 0.01;
-        else if (lengthUnits == "mm") lengthScale = 0.001;
-        else
+        switch
+        (
+            cpm::readChoice
+            (
+                lengthUnitTypeNames, d, "lengthUnits", lengthUnitType::m
+            )
+        )
         {
-            FatalIOErrorInFunction(d)
-                << "entry 'lengthUnits' must be m, dm, cm or mm (or give "
-                << "'lengthScale', a factor to metres), not " << lengthUnits
-                << exit(FatalIOError);
+            case lengthUnitType::m: lengthScale = 1; break;
+            case lengthUnitType::dm: lengthScale = 0.1; break;
+            case lengthUnitType::cm: lengthScale = 0.01; break;
+            case lengthUnitType::mm: lengthScale = 0.001; break;
         }
     }
 
-    const word order(d.getOrDefault<word>("rotationOrder", "xyz"));
-    bool orderOk = (order.size() == 3);
-    if (orderOk)
+    const word& order = rotationOrderTypeNames
+    [
+        cpm::readChoice
+        (
+            rotationOrderTypeNames, d, "rotationOrder", rotationOrderType::xyz
+        )
+    ];
+    for (label k = 0; k < 3; ++k)
     {
-        for (label k = 0; k < 3; ++k)
-        {
-            axisOrder_[k] = label(order[k]) - label('x');
-        }
-        FixedList<label, 3> sorted(axisOrder_);
-        std::sort(sorted.begin(), sorted.end());
-        orderOk = (sorted[0] == 0 && sorted[1] == 1 && sorted[2] == 2);
-    }
-    if (!orderOk)
-    {
-        FatalIOErrorInFunction(d)
-            << "entry 'rotationOrder' must name each of x, y, z once "
-            << "(xyz xzy yxz yzx zxy zyx), not " << order
-            << exit(FatalIOError);
+        axisOrder_[k] = label(order[k]) - label('x');
     }
 
-    const word interp(d.getOrDefault<word>("interpolation", "spline"));
-    if (interp == "spline")
-    {
-        spline_ = true;
-    }
-    else if (interp == "linear")
-    {
-        spline_ = false;
-    }
-    else
-    {
-        FatalIOErrorInFunction(d)
-            << "entry 'interpolation' must be spline or linear, not "
-            << interp << exit(FatalIOError);
-    }
+    spline_ =
+    (
+        cpm::readChoice
+        (
+            interpolationTypeNames, d, "interpolation",
+            interpolationType::spline
+        )
+     == interpolationType::spline
+    );
 
     readTable(lengthScale, angleScale);
     if (spline_)

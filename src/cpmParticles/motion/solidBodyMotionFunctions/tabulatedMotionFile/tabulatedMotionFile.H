@@ -82,6 +82,7 @@ SourceFiles
 #include "quaternion.H"
 #include "scalarField.H"
 #include "FixedList.H"
+#include "Enum.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -98,6 +99,28 @@ class tabulatedMotionFile
 :
     public solidBodyMotionFunction
 {
+public:
+
+    enum class angleUnitType { degrees, radians };
+
+    static const Enum<angleUnitType> angleUnitTypeNames;
+
+    enum class lengthUnitType { m, dm, cm, mm };
+
+    static const Enum<lengthUnitType> lengthUnitTypeNames;
+
+    //- rotationOrder abc: Q = R_a R_b R_c
+    enum class rotationOrderType { xyz, xzy, yxz, yzx, zxy, zyx };
+
+    static const Enum<rotationOrderType> rotationOrderTypeNames;
+
+    enum class interpolationType { spline, linear };
+
+    static const Enum<interpolationType> interpolationTypeNames;
+
+
+private:
+
     // Private Data
 
         //- The expanded file name

@@ -6,49 +6,58 @@ License
 
 \*---------------------------------------------------------------------------*/
 
-#include "particleCollision.H"
+#include "MPS.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace cpm
+{
+namespace collisionModels
+{
+    defineTypeNameAndDebug(MPS, 0);
+    addToRunTimeSelectionTable(particleCollision, MPS, dictionary);
+}
+}
+}
+
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::cpm::particleCollision::particleCollision
+Foam::cpm::collisionModels::MPS::MPS
 (
     const spaceInfo& space,
     const dictionary& dict
 )
 :
-    space_(space),
-    active_(true),
-    distance_(0.5*space.L0),
-    restitution_(0.2)
+    particleCollision(space, dict),
+    distance_(0),
+    restitution_(dict.getOrDefault<scalar>("restitution", 0.2))
 {
-    const dictionary* dPtr = dict.findDict("collision");
-    if (dPtr)
-    {
-        active_ = dPtr->getOrDefault<bool>("active", true);
-        const scalar d = dPtr->getOrDefault<scalar>("distance", 0.5);
-        restitution_ = dPtr->getOrDefault<scalar>("restitution", 0.2);
+    const scalar d = dict.getOrDefault<scalar>("distance", 0.5);
 
-        if (d <= 0 || d >= 1)
-        {
-            FatalIOErrorInFunction(*dPtr)
-                << "Entry 'distance' is " << d
-                << ": expected 0 < distance < 1 (units of spacing)"
-                << exit(FatalIOError);
-        }
-        if (restitution_ < 0 || restitution_ > 1)
-        {
-            FatalIOErrorInFunction(*dPtr)
-                << "Entry 'restitution' is " << restitution_
-                << ": expected 0 <= restitution <= 1" << exit(FatalIOError);
-        }
-        distance_ = d*space.L0;
+    if (d <= 0 || d >= 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'distance' is " << d
+            << ": expected 0 < distance < 1 (units of spacing)"
+            << exit(FatalIOError);
     }
+    if (restitution_ < 0 || restitution_ > 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'restitution' is " << restitution_
+            << ": expected 0 <= restitution <= 1" << exit(FatalIOError);
+    }
+    distance_ = d*space.L0;
 }
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::label Foam::cpm::particleCollision::apply
+Foam::label Foam::cpm::collisionModels::MPS::apply
 (
     vectorField& x,
     vectorField& U,
@@ -58,11 +67,6 @@ Foam::label Foam::cpm::particleCollision::apply
     const scalar dt
 )
 {
-    if (!active_)
-    {
-        return 0;
-    }
-
     dU_.resize(nFluid);
     const scalar d2 = distance_*distance_;
     const scalar e = restitution_;
@@ -105,17 +109,10 @@ Foam::label Foam::cpm::particleCollision::apply
 }
 
 
-void Foam::cpm::particleCollision::writeInfo(Ostream& os) const
+void Foam::cpm::collisionModels::MPS::writeInfo(Ostream& os) const
 {
-    if (active_)
-    {
-        os  << "collision: on (distance " << distance_/space_.L0
-            << " L0, restitution " << restitution_ << ")" << nl;
-    }
-    else
-    {
-        os  << "collision: off" << nl;
-    }
+    os  << "collision: MPS (distance " << distance_/space_.L0
+        << " L0, restitution " << restitution_ << ")" << nl;
 }
 
 

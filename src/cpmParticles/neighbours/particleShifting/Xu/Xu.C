@@ -6,40 +6,48 @@ License
 
 \*---------------------------------------------------------------------------*/
 
-#include "particleShifting.H"
+#include "Xu.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace cpm
+{
+namespace shiftingModels
+{
+    defineTypeNameAndDebug(Xu, 0);
+    addToRunTimeSelectionTable(particleShifting, Xu, dictionary);
+}
+}
+}
+
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::cpm::particleShifting::particleShifting
+Foam::cpm::shiftingModels::Xu::Xu
 (
     const spaceInfo& space,
     const dictionary& dict
 )
 :
-    space_(space),
-    active_(true),
-    coeff_(0.04),
-    surface_(true)
+    particleShifting(space, dict),
+    coeff_(dict.getOrDefault<scalar>("coefficient", 0.04)),
+    surface_(dict.getOrDefault<bool>("freeSurface", true))
 {
-    const dictionary* dPtr = dict.findDict("shifting");
-    if (dPtr)
+    if (coeff_ < 0 || coeff_ > 1)
     {
-        active_ = dPtr->getOrDefault<bool>("active", true);
-        coeff_ = dPtr->getOrDefault<scalar>("coefficient", coeff_);
-        surface_ = dPtr->getOrDefault<bool>("freeSurface", surface_);
-        if (coeff_ < 0 || coeff_ > 1)
-        {
-            FatalIOErrorInFunction(*dPtr)
-                << "Entry 'coefficient' is " << coeff_
-                << ": expected 0 <= coefficient <= 1" << exit(FatalIOError);
-        }
+        FatalIOErrorInFunction(dict)
+            << "Entry 'coefficient' is " << coeff_
+            << ": expected 0 <= coefficient <= 1" << exit(FatalIOError);
     }
 }
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::scalar Foam::cpm::particleShifting::apply
+Foam::scalar Foam::cpm::shiftingModels::Xu::apply
 (
     vectorField& x,
     const UList<label>& kind,
@@ -50,7 +58,7 @@ Foam::scalar Foam::cpm::particleShifting::apply
     const scalar dt
 )
 {
-    if (!active_ || coeff_ == 0 || Umax*dt <= 0)
+    if (coeff_ == 0 || Umax*dt <= 0)
     {
         return 0;
     }
@@ -118,19 +126,11 @@ Foam::scalar Foam::cpm::particleShifting::apply
 }
 
 
-void Foam::cpm::particleShifting::writeInfo(Ostream& os) const
+void Foam::cpm::shiftingModels::Xu::writeInfo(Ostream& os) const
 {
-    if (active_)
-    {
-        os  << "shifting: on (Xu et al. 2009, coefficient " << coeff_
-            << (surface_ ? ", free-surface particles along the surface" : "")
-            << ")"
-            << nl;
-    }
-    else
-    {
-        os  << "shifting: off" << nl;
-    }
+    os  << "shifting: Xu (Xu et al. 2009, coefficient " << coeff_
+        << (surface_ ? ", free-surface particles along the surface" : "")
+        << ")" << nl;
 }
 
 

@@ -1,0 +1,196 @@
+/*---------------------------------------------------------------------------*\
+  cpmSloshFoam: Consistent Particle Method for violent sloshing
+-------------------------------------------------------------------------------
+License
+    This file is part of cpmSloshFoam.
+
+\*---------------------------------------------------------------------------*/
+
+#include "cpmDiagnostics.H"
+#include "Time.H"
+#include "OStringStream.H"
+
+// * * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::cpm::cpmDiagnostics::lap
+(
+    std::chrono::steady_clock::time_point& t0
+)
+{
+    const auto t1 = std::chrono::steady_clock::now();
+    const scalar s = std::chrono::duration<double>(t1 - t0).count();
+    t0 = t1;
+    return s;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::cpm::cpmDiagnostics::cpmDiagnostics
+(
+    const cpmSettings& settings,
+    const cpmCloudFields& cloud
+)
+:
+    settings_(settings),
+    cloud_(cloud),
+    stepIndex_(0),
+    maxAcc_(0),
+    maxAccParticle_(-1),
+    timings_(),
+    trouble_()
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::cpm::cpmDiagnostics::fail(const string& what, const label i)
+{
+    OStringStream os;
+    os  << what << " at time step " << stepIndex_
+        << ", time " << settings_.time().timeName();
+    if (i >= 0)
+    {
+        os  << ", particle " << i
+            << " (" << (cloud_.kind()[i] == WALL ? "wall" : "fluid")
+            << ", position " << cloud_.positions()[i]
+            << ", U " << cloud_.U()[i] << ", p " << cloud_.p()[i] << ")";
+    }
+    trouble_ = os.str();
+    return false;
+}
+
+
+bool Foam::cpm::cpmDiagnostics::checkFinite()
+{
+    const vectorField& x = cloud_.positions();
+    const vectorField& U = cloud_.U();
+    const scalarField& p = cloud_.p();
+    const label n = x.size();
+
+    label bad = -1;
+    #pragma omp parallel for schedule(static) reduction(max:bad)
+    for (label i = 0; i < n; ++i)
+    {
+        const vector& xi = x[i];
+        const vector& ui = U[i];
+        if
+        (
+            !std::isfinite(xi.x()) || !std::isfinite(xi.y())
+         || !std::isfinite(xi.z()) || !std::isfinite(ui.x())
+         || !std::isfinite(ui.y()) || !std::isfinite(ui.z())
+         || !std::isfinite(p[i])
+        )
+        {
+            bad = max(bad, i);
+        }
+    }
+    if (bad >= 0)
+    {
+        return fail("non-finite position, velocity or pressure", bad);
+    }
+    return true;
+}
+
+
+bool Foam::cpm::cpmDiagnostics::checkSpeed
+(
+    const label nFluid,
+    const scalar dt
+)
+{
+    const vectorField& U = cloud_.U();
+    label fast = -1;
+    scalar uFast = 0;
+    for (label i = 0; i < nFluid; ++i)
+    {
+        const scalar u = mag(U[i]);
+        if (u > uFast) { uFast = u; fast = i; }
+    }
+
+    const scalar limit = settings_.speedLimit();
+    if (uFast > limit)
+    {
+        return fail
+        (
+            "a fluid particle moves at " + Foam::name(uFast)
+          + " m/s, above the speedLimit " + Foam::name(limit) + " m/s",
+            fast
+        );
+    }
+    const scalar L0 = settings_.L0();
+    if (uFast*dt > L0)
+    {
+        return fail
+        (
+            "a fluid particle moves more than one spacing per time step"
+            " (Courant number " + Foam::name(uFast*dt/L0) + ")",
+            fast
+        );
+    }
+    return true;
+}
+
+
+void Foam::cpm::cpmDiagnostics::accelerationPeak(const label nFluid)
+{
+    const vectorField& a = cloud_.a();
+    const vector& g = settings_.g();
+    maxAcc_ = 0;
+    maxAccParticle_ = -1;
+    for (label i = 0; i < nFluid; ++i)
+    {
+        const scalar ai = magSqr(a[i] - g);
+        if (ai > maxAcc_) { maxAcc_ = ai; maxAccParticle_ = i; }
+    }
+    maxAcc_ = Foam::sqrt(maxAcc_);
+}
+
+
+void Foam::cpm::cpmDiagnostics::writeStep
+(
+    const label nFluid,
+    const label nFree,
+    const label nIsolated,
+    const taylorOperators& ops,
+    const pressureEquation& ppe,
+    const label nCollided,
+    const scalar maxShift
+) const
+{
+    const vector& g = settings_.g();
+
+    Info<< "cpm: fluid " << nFluid << ", wall " << cloud_.size() - nFluid
+        << ", free surface " << nFree << ", isolated " << nIsolated
+        << ", operator fallbacks "
+        << ops.count(taylorOperators::REDUCED) << " reduced "
+        << ops.count(taylorOperators::FIRST) << " first-order "
+        << ops.count(taylorOperators::NONE) << " none"
+        << " (+" << ops.nSurfaceFirstOrder() << " surface linear)"
+        << ", PPE rows " << ppe.nFluidRows() << " fluid "
+        << ppe.nWallRows() << " wall";
+    if (ppe.nPinned())
+    {
+        Info<< " (" << ppe.nPinned() << " shut-in blocks pinned)";
+    }
+    Info<< ", collisions " << nCollided
+        << ", max shift " << maxShift/settings_.L0() << " L0"
+        << ", max |a - g| ";
+    if (mag(g) > 0)
+    {
+        Info<< maxAcc_/mag(g) << " g";
+    }
+    else
+    {
+        Info<< maxAcc_ << " m/s^2";
+    }
+    Info<< " (particle " << maxAccParticle_ << ")" << nl
+        << "Timing [s]: neighbours " << timings_.neighbours
+        << " operators " << timings_.operators
+        << " freeSurface " << timings_.freeSurface
+        << " pressure " << timings_.pressure
+        << " update " << timings_.update << nl;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,774 @@
+/*---------------------------------------------------------------------------*\
+  cpmSloshFoam: Consistent Particle Method for violent sloshing
+-------------------------------------------------------------------------------
+License
+    This file is part of cpmSloshFoam.
+
+Application
+    testParticleModels
+
+Description
+    Checks the run-time selectable collision (particleCollision: MPS, none)
+    and shifting (particleShifting: Xu, none) models:
+      - selection by 'type', the defaults without sub-dictionary or 'type'
+        (MPS, Xu) and the coefficients read;
+      - none changes nothing on a crowded particle set;
+      - MPS and Xu on small sets against values worked out by hand, and
+        on crowded random sets (2D and 3D, fluid and wall particles, free
+        surface flags) bit for bit against the code of the models before
+        they became selectable (refCollision, refShifting below: copied
+        from particleCollision.C / particleShifting.C as of commit 33ca8e6);
+      - MPS conserves the momentum of fluid-fluid pairs, Xu does not move
+        interior particles of a regular lattice;
+      - an unknown type, the old 'active' entry, a non-dictionary entry and
+        out-of-range coefficients are FatalIOErrors naming the entry.
+
+\*---------------------------------------------------------------------------*/
+
+#include "particleCollision.H"
+#include "particleShifting.H"
+#include "MPS.H"
+#include "Xu.H"
+#include "cellLinkedList.H"
+#include "IStringStream.H"
+#include "OStringStream.H"
+#include "Random.H"
+#include "IOstreams.H"
+
+using namespace Foam;
+using namespace Foam::cpm;
+
+static label nFailed = 0;
+
+static void check(const bool ok, const std::string& what, const std::string& figures)
+{
+    Info<< (ok ? "PASS: " : "FAIL: ") << what.c_str() << " (" << figures.c_str() << ")" << nl;
+    if (!ok) ++nFailed;
+}
+
+static std::string fmt
+(
+    const char* f, double a = 0, double b = 0, double c = 0, double d = 0
+)
+{
+    char buf[256];
+    snprintf(buf, sizeof buf, f, a, b, c, d);
+    return buf;
+}
+
+static dictionary makeDict(const std::string& text)
+{
+    IStringStream is(text);
+    return dictionary(is);
+}
+
+static std::string info(const particleCollision& m)
+{
+    OStringStream os;
+    m.writeInfo(os);
+    return os.str();
+}
+
+static std::string info(const particleShifting& m)
+{
+    OStringStream os;
+    m.writeInfo(os);
+    return os.str();
+}
+
+
+// * * * * * * * * * * Reference: the models before the change * * * * * * * //
+
+//- particleCollision::apply as of 33ca8e6 with active yes: the loops
+//  verbatim (comments dropped, the work array local)
+static label refCollision
+(
+    const spaceInfo& space_, const scalar distance_, const scalar restitution_,
+    vectorField& x, vectorField& U, const UList<label>& kind,
+    const neighbourList& nbr, const label nFluid, const scalar dt
+)
+{
+    DynamicList<vector> dU_;
+    dU_.resize(nFluid);
+    const scalar d2 = distance_*distance_;
+    const scalar e = restitution_;
+    label nHit = 0;
+
+    #pragma omp parallel for schedule(static) reduction(+:nHit)
+    for (label i = 0; i < nFluid; ++i)
+    {
+        vector dUi(Zero);
+        for (label k = nbr.begin(i); k < nbr.end(i); ++k)
+        {
+            const label j = nbr[k];
+            const vector r(x[j] - x[i]);
+            const scalar r2 = magSqr(r);
+            if (r2 >= d2 || r2 < VSMALL) continue;
+
+            const vector n(r/std::sqrt(r2));
+            const scalar vn = (U[i] - U[j]) & n;
+            if (vn <= 0) continue;
+
+            const scalar share = (kind[j] == WALL) ? 1.0 : 0.5;
+            dUi -= share*(1 + e)*vn*n;
+        }
+        dU_[i] = dUi;
+        if (magSqr(dUi) > 0) ++nHit;
+    }
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < nFluid; ++i)
+    {
+        const vector dUi(space_.project(dU_[i]));
+        U[i] += dUi;
+        x[i] += dt*dUi;
+    }
+
+    return nHit;
+}
+
+
+//- particleShifting::apply as of 33ca8e6 with active yes: the loops
+//  verbatim (comments dropped, the work array local)
+static scalar refShifting
+(
+    const spaceInfo& space_, const scalar coeff_, const bool surface_,
+    vectorField& x, const UList<label>& kind, const boolList& isFree,
+    const neighbourList& nbr, const label nFluid, const scalar Umax,
+    const scalar dt
+)
+{
+    if (coeff_ == 0 || Umax*dt <= 0)
+    {
+        return 0;
+    }
+
+    DynamicList<vector> dr_;
+    dr_.resize(nFluid);
+    const scalar ca = coeff_*Umax*dt;
+    scalar maxShift = 0;
+
+    #pragma omp parallel for schedule(static) reduction(max:maxShift)
+    for (label i = 0; i < nFluid; ++i)
+    {
+        vector d(Zero);
+        const label b = nbr.begin(i), e = nbr.end(i);
+        if ((surface_ || !isFree[i]) && e > b)
+        {
+            scalar rbar = 0;
+            bool nearSurface = isFree[i];
+            vector toNeighbours(Zero);
+            for (label k = b; k < e; ++k)
+            {
+                const label j = nbr[k];
+                const vector r(x[i] - x[j]);
+                rbar += mag(r);
+                toNeighbours -= r;
+                if (kind[j] == FLUID && isFree[j]) nearSurface = true;
+            }
+            rbar /= (e - b);
+            const scalar rbar2 = rbar*rbar;
+
+            for (label k = b; k < e; ++k)
+            {
+                const vector r(x[i] - x[nbr[k]]);
+                const scalar r2 = magSqr(r);
+                if (r2 > VSMALL)
+                {
+                    d += (rbar2/r2)*r/std::sqrt(r2);
+                }
+            }
+            d *= ca;
+
+            if (nearSurface)
+            {
+                const scalar m = mag(toNeighbours);
+                if (m > VSMALL)
+                {
+                    const vector n(-toNeighbours/m);
+                    d -= (d & n)*n;
+                }
+            }
+            d = space_.project(d);
+        }
+        dr_[i] = d;
+        maxShift = max(maxShift, mag(d));
+    }
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < nFluid; ++i)
+    {
+        x[i] += dr_[i];
+    }
+
+    return maxShift;
+}
+
+
+// * * * * * * * * * * * * * * * Particle sets * * * * * * * * * * * * * * * //
+
+struct particleSet
+{
+    vectorField x;
+    vectorField U;
+    labelList kind;
+    boolList isFree;
+    label nFluid;
+};
+
+//- Jittered lattice of n per side (fluid) over one layer of wall particles
+//  (last), jitter up to jit*L0, random velocities up to 1 m/s, a share of
+//  the fluid flagged free-surface
+static particleSet crowdedSet
+(
+    const spaceInfo& sp, const label n, const scalar L0, const scalar jit,
+    const label seed
+)
+{
+    Random rnd(seed);
+    DynamicList<vector> x, wx;
+    const label nz = sp.twoD() ? 1 : n;
+
+    auto randomUnit = [&]()
+    {
+        vector d;
+        do
+        {
+            d = 2*vector(rnd.sample01<scalar>(), rnd.sample01<scalar>(), rnd.sample01<scalar>())
+              - vector::one;
+            d = sp.project(d);
+        } while (mag(d) > 1);
+        return d;
+    };
+    auto site = [&](const label i, const label j, const label k)
+    {
+        vector p(Zero);
+        if (sp.twoD())
+        {
+            p[sp.c0] = i*L0;
+            p[sp.c1] = j*L0;
+        }
+        else
+        {
+            p = vector(i*L0, j*L0, k*L0);
+        }
+        return p;
+    };
+
+    for (label k = 0; k < nz; ++k)
+    for (label j = 1; j < n; ++j)
+    for (label i = 0; i < n; ++i)
+    {
+        // j = 0 is the wall layer (the floor in 2D, the y = 0 face in 3D)
+        x.append(site(i, j, k) + jit*L0*randomUnit());
+    }
+    for (label k = 0; k < nz; ++k)
+    for (label i = 0; i < n; ++i)
+    {
+        wx.append(site(i, 0, k));
+    }
+
+    particleSet s;
+    s.nFluid = x.size();
+    x.append(wx);
+    s.x.transfer(x);
+    s.U.setSize(s.x.size());
+    s.kind.setSize(s.x.size(), label(FLUID));
+    s.isFree.setSize(s.x.size(), false);
+    forAll(s.x, i)
+    {
+        if (i < s.nFluid)
+        {
+            s.U[i] = randomUnit();
+            s.isFree[i] = rnd.sample01<scalar>() < 0.3;
+        }
+        else
+        {
+            s.U[i] = 0.1*randomUnit();
+            s.kind[i] = WALL;
+        }
+    }
+    return s;
+}
+
+static label nDifferent(const vectorField& a, const vectorField& b)
+{
+    label n = 0;
+    forAll(a, i)
+    {
+        if (a[i] != b[i]) ++n;
+    }
+    return n;
+}
+
+
+// * * * * * * * * * * * * * * * * * Checks  * * * * * * * * * * * * * * * * //
+
+static void selectionTest(const spaceInfo& sp)
+{
+    {
+        autoPtr<particleCollision> c(particleCollision::New(sp, makeDict("")));
+        const auto* m = dynamic_cast<const collisionModels::MPS*>(c.get());
+        check(c->type() == "MPS" && c->active() && m && m->distance() == 0.5*sp.L0
+            && m->restitution() == 0.2,
+            "collision without sub-dictionary: MPS, distance 0.5 L0, restitution 0.2",
+            std::string(c->type()) + ", " + info(*c).substr(0, info(*c).size() - 1));
+    }
+    {
+        autoPtr<particleCollision> c
+        (
+            particleCollision::New(sp, makeDict("collision { distance 0.3; restitution 0.5; }"))
+        );
+        const auto* m = dynamic_cast<const collisionModels::MPS*>(c.get());
+        check(c->type() == "MPS" && m && m->distance() == 0.3*sp.L0 && m->restitution() == 0.5,
+            "collision without type: MPS with the coefficients given",
+            info(*c).substr(0, info(*c).size() - 1));
+    }
+    {
+        autoPtr<particleCollision> c
+        (
+            particleCollision::New(sp, makeDict("collision { type MPS; distance 0.4; }"))
+        );
+        const auto* m = dynamic_cast<const collisionModels::MPS*>(c.get());
+        check(c->type() == "MPS" && m && m->distance() == 0.4*sp.L0 && m->restitution() == 0.2
+            && info(*c) == "collision: MPS (distance 0.4 L0, restitution 0.2)\n",
+            "collision { type MPS; distance 0.4; } selects MPS",
+            info(*c).substr(0, info(*c).size() - 1));
+    }
+    {
+        autoPtr<particleCollision> c
+        (
+            particleCollision::New(sp, makeDict("collision { type none; distance 0.4; }"))
+        );
+        check(c->type() == "none" && !c->active() && info(*c) == "collision: off (none)\n",
+            "collision { type none; } selects none", info(*c).substr(0, info(*c).size() - 1));
+    }
+    {
+        autoPtr<particleShifting> s(particleShifting::New(sp, makeDict("")));
+        const auto* m = dynamic_cast<const shiftingModels::Xu*>(s.get());
+        check(s->type() == "Xu" && s->active() && m && m->coefficient() == 0.04
+            && m->shiftFreeSurface(),
+            "shifting without sub-dictionary: Xu, coefficient 0.04, freeSurface yes",
+            info(*s).substr(0, info(*s).size() - 1));
+    }
+    {
+        autoPtr<particleShifting> s
+        (
+            particleShifting::New(sp, makeDict("shifting { coefficient 0.1; freeSurface no; }"))
+        );
+        const auto* m = dynamic_cast<const shiftingModels::Xu*>(s.get());
+        check(s->type() == "Xu" && m && m->coefficient() == 0.1 && !m->shiftFreeSurface()
+            && info(*s) == "shifting: Xu (Xu et al. 2009, coefficient 0.1)\n",
+            "shifting without type: Xu with the coefficients given",
+            info(*s).substr(0, info(*s).size() - 1));
+    }
+    {
+        autoPtr<particleShifting> s
+        (
+            particleShifting::New(sp, makeDict("shifting { type Xu; coefficient 0.02; }"))
+        );
+        const auto* m = dynamic_cast<const shiftingModels::Xu*>(s.get());
+        check(s->type() == "Xu" && m && m->coefficient() == 0.02 && m->shiftFreeSurface()
+            && info(*s)
+            == "shifting: Xu (Xu et al. 2009, coefficient 0.02, free-surface particles along the surface)\n",
+            "shifting { type Xu; coefficient 0.02; } selects Xu",
+            info(*s).substr(0, info(*s).size() - 1));
+    }
+    {
+        autoPtr<particleShifting> s
+        (
+            particleShifting::New(sp, makeDict("shifting { type none; }"))
+        );
+        check(s->type() == "none" && !s->active() && info(*s) == "shifting: off (none)\n",
+            "shifting { type none; } selects none", info(*s).substr(0, info(*s).size() - 1));
+    }
+}
+
+
+//- The selector must stop with a FatalIOError whose message contains every
+//  one of words
+template<class Model>
+static void expectError
+(
+    const spaceInfo& sp, const std::string& text, const std::string& what,
+    const std::vector<std::string>& words
+)
+{
+    std::string msg, missing;
+    bool thrown = false;
+    try
+    {
+        autoPtr<Model> m(Model::New(sp, makeDict(text)));
+    }
+    catch (const Foam::IOerror& err)
+    {
+        thrown = true;
+        msg = err.message();
+    }
+    for (const auto& w : words)
+    {
+        if (msg.find(w) == std::string::npos) missing += " '" + w + "'";
+    }
+    std::string shown(msg);
+    for (auto& c : shown) if (c == '\n') c = ' ';
+    check(thrown && missing.empty(), what + " is a FatalIOError naming the entry",
+        thrown
+      ? (missing.empty() ? "message: " + shown : "message lacks" + missing + ": " + shown)
+      : std::string("no error"));
+}
+
+static void errorTest(const spaceInfo& sp)
+{
+    expectError<particleCollision>(sp, "collision { type bounce; }",
+        "collision { type bounce; }", {"collision", "bounce", "MPS", "none"});
+    expectError<particleCollision>(sp, "collision { active no; distance 0.5; }",
+        "collision { active no; }", {"active", "type none;", "type MPS;"});
+    expectError<particleCollision>(sp, "collision { type MPS; active yes; }",
+        "collision { type MPS; active yes; }", {"active", "type none;", "type MPS;"});
+    expectError<particleCollision>(sp, "collision none;",
+        "collision none; (not a sub-dictionary)", {"collision", "sub-dictionary", "MPS", "none"});
+    expectError<particleCollision>(sp, "collision { distance 1.2; }",
+        "collision distance 1.2", {"distance", "0 < distance < 1"});
+    expectError<particleCollision>(sp, "collision { type MPS; restitution -0.1; }",
+        "collision restitution -0.1", {"restitution", "0 <= restitution <= 1"});
+    expectError<particleShifting>(sp, "shifting { type XSPH; }",
+        "shifting { type XSPH; }", {"shifting", "XSPH", "Xu", "none"});
+    expectError<particleShifting>(sp, "shifting { active no; }",
+        "shifting { active no; }", {"active", "type none;", "type Xu;"});
+    expectError<particleShifting>(sp, "shifting { active yes; coefficient 0.04; }",
+        "shifting { active yes; }", {"active", "type none;", "type Xu;"});
+    expectError<particleShifting>(sp, "shifting 0.04;",
+        "shifting 0.04; (not a sub-dictionary)", {"shifting", "sub-dictionary", "Xu", "none"});
+    expectError<particleShifting>(sp, "shifting { type Xu; coefficient 1.5; }",
+        "shifting coefficient 1.5", {"coefficient", "0 <= coefficient <= 1"});
+}
+
+
+static void noneTest(const spaceInfo& sp, const word& tag)
+{
+    const scalar L0 = sp.L0, dt = 1e-3;
+    particleSet s = crowdedSet(sp, sp.twoD() ? 20 : 8, L0, 0.45, 7);
+    cellLinkedList cll(sp);
+    neighbourList nbr;
+    cll.build(s.x, 2.1*L0, nbr);
+
+    autoPtr<particleCollision> c(particleCollision::New(sp, makeDict("collision { type none; }")));
+    autoPtr<particleShifting> sh(particleShifting::New(sp, makeDict("shifting { type none; }")));
+    autoPtr<particleCollision> mps(particleCollision::New(sp, makeDict("")));
+
+    vectorField x(s.x), U(s.U);
+    const label nC = c->apply(x, U, s.kind, nbr, s.nFluid, dt);
+    const scalar shift = sh->apply(x, s.kind, s.isFree, nbr, s.nFluid, 1.0, dt);
+    const label dx = nDifferent(x, s.x), dU = nDifferent(U, s.U);
+
+    // The set must be one that MPS would change, or the check proves nothing
+    vectorField x2(s.x), U2(s.U);
+    const label nMPS = mps->apply(x2, U2, s.kind, nbr, s.nFluid, dt);
+
+    check(nC == 0 && shift == 0 && dx == 0 && dU == 0 && nMPS > 0,
+        tag + ": none (collision and shifting) changes nothing on a crowded set",
+        fmt("%g particles, MPS would change %g; none: %g changed", s.x.size(), nMPS, dx + dU));
+}
+
+
+static void collisionHandTest(const spaceInfo& sp, const word& tag)
+{
+    const scalar L0 = sp.L0, dt = 2e-3, e = 0.2, v = 0.7;
+    autoPtr<particleCollision> c(particleCollision::New(sp, makeDict("collision { type MPS; }")));
+
+    vector a(Zero);
+    a[sp.twoD() ? sp.c0 : 0] = 1;
+    vector b(Zero);
+    b[sp.twoD() ? sp.c1 : 2] = 1;
+
+    // 0, 1: fluid pair 0.2 L0 apart along a, approaching at +-v: the
+    //       relative normal velocity is reversed and scaled by e
+    // 2: fluid 0.3 L0 above a wall particle (4) at rest, approaching at v
+    //    (plus a tangential u that must stay): U_n -> -e v
+    // 3: fluid 0.6 L0 above 2 and 0.9 L0 above the wall: beyond 0.5 L0,
+    //    untouched
+    vectorField x(5), U(5);
+    x[0] = vector(Zero);            U[0] = v*a;
+    x[1] = 0.2*L0*a;                U[1] = -v*a;
+    x[2] = 10*L0*a + 0.3*L0*b;      U[2] = -v*b + 0.25*a;
+    x[3] = 10*L0*a + 0.9*L0*b;      U[3] = 0.1*b;
+    x[4] = 10*L0*a;                 U[4] = vector(Zero);
+    labelList kind(5, label(FLUID));
+    kind[4] = WALL;
+    if (sp.twoD())
+    {
+        // out-of-plane velocity must be left alone by the projection
+        for (label i = 0; i < 4; ++i) U[i][sp.normal] = 0.05;
+    }
+
+    cellLinkedList cll(sp);
+    neighbourList nbr;
+    cll.build(x, 2.1*L0, nbr);
+
+    const vectorField x0(x), U0(U);
+    const label nHit = c->apply(x, U, kind, nbr, 4, dt);
+
+    List<vector> Uexp(U0), xexp(x0);
+    Uexp[0] = -e*v*a;
+    Uexp[1] = e*v*a;
+    Uexp[2] = e*v*b + 0.25*a;
+    if (sp.twoD())
+    {
+        for (label i = 0; i < 4; ++i) Uexp[i][sp.normal] = 0.05;
+    }
+    for (label i = 0; i < 4; ++i) xexp[i] = x0[i] + dt*(Uexp[i] - U0[i]);
+
+    scalar errU = 0, errX = 0;
+    forAll(U, i)
+    {
+        errU = max(errU, mag(U[i] - Uexp[i]));
+        errX = max(errX, mag(x[i] - xexp[i]));
+    }
+    check(nHit == 3 && errU < 1e-14 && errX < 1e-16 && U[3] == U0[3] && x[3] == x0[3]
+        && U[4] == U0[4] && x[4] == x0[4],
+        tag + ": MPS on a pair, a wall contact and a distant particle matches the hand values",
+        fmt("%g changed (expected 3), velocity error %.1e m/s, position error %.1e m",
+            nHit, errU, errX));
+}
+
+
+static void collisionReferenceTest(const spaceInfo& sp, const word& tag)
+{
+    const scalar L0 = sp.L0, dt = 1e-3;
+    particleSet s = crowdedSet(sp, sp.twoD() ? 24 : 10, L0, 0.45, 11);
+    cellLinkedList cll(sp);
+    neighbourList nbr;
+    cll.build(s.x, 2.1*L0, nbr);
+
+    for (const std::string& coeffs : {std::string(""), std::string("distance 0.7; restitution 0.9;")})
+    {
+        autoPtr<particleCollision> c
+        (
+            particleCollision::New(sp, makeDict("collision { type MPS; " + coeffs + " }"))
+        );
+        const auto& m = dynamic_cast<const collisionModels::MPS&>(*c);
+
+        vectorField x(s.x), U(s.U), xr(s.x), Ur(s.U);
+        const label n = c->apply(x, U, s.kind, nbr, s.nFluid, dt);
+        const label nr = refCollision
+        (
+            sp, m.distance(), m.restitution(), xr, Ur, s.kind, nbr, s.nFluid, dt
+        );
+        // twice: the work array is reused
+        const label n2 = c->apply(x, U, s.kind, nbr, s.nFluid, dt);
+        const label nr2 = refCollision
+        (
+            sp, m.distance(), m.restitution(), xr, Ur, s.kind, nbr, s.nFluid, dt
+        );
+        check(n == nr && n2 == nr2 && n > 0 && nDifferent(x, xr) == 0 && nDifferent(U, Ur) == 0,
+            tag + ", collision {" + coeffs + "}: MPS bit for bit as the old code, two calls",
+            fmt("%g fluid, %g / %g changed, %g differing", s.nFluid, n, n2,
+                nDifferent(x, xr) + nDifferent(U, Ur)));
+    }
+
+    // Momentum of a fluid-only set: each pair gets equal and opposite
+    // impulses
+    {
+        particleSet f = crowdedSet(sp, sp.twoD() ? 24 : 10, L0, 0.45, 13);
+        f.nFluid = f.x.size();
+        f.kind = FLUID;
+        neighbourList nb;
+        cll.build(f.x, 2.1*L0, nb);
+        autoPtr<particleCollision> c(particleCollision::New(sp, makeDict("")));
+        const vector P0(sum(f.U));
+        const scalar K0 = sum(magSqr(f.U));
+        const label n = c->apply(f.x, f.U, f.kind, nb, f.nFluid, dt);
+        const scalar dP = mag(sum(f.U) - P0);
+        const scalar K1 = sum(magSqr(f.U));
+        check(n > 0 && dP < 1e-12*f.x.size(), tag + ": MPS conserves the momentum of fluid pairs",
+            fmt("%g changed, |sum U - sum U0| %.1e m/s, sum |U|^2 %.4g -> ", n, dP, K0)
+          + fmt("%.4g m^2/s^2", K1));
+    }
+}
+
+
+static void shiftingHandTest(const spaceInfo& sp, const word& tag)
+{
+    const scalar L0 = sp.L0, C = 0.04, Umax = 1.5, dt = 1e-3;
+    const scalar ca = C*Umax*dt;
+    vector a(Zero);
+    a[sp.twoD() ? sp.c0 : 0] = 1;
+    vector b(Zero);
+    b[sp.twoD() ? sp.c1 : 2] = 1;
+
+    cellLinkedList cll(sp);
+    neighbourList nbr;
+
+    // (1) fluid 0 between wall particles at +L0 a and -0.5 L0 a:
+    //     rbar = 0.75 L0, sum = (2.25 - 0.5625) a: pushed into the gap
+    {
+        vectorField x(3);
+        x[0] = vector(Zero); x[1] = L0*a; x[2] = -0.5*L0*a;
+        labelList kind(3, label(WALL)); kind[0] = FLUID;
+        boolList isFree(3, false);
+        cll.build(x, 1.05*L0, nbr);
+        autoPtr<particleShifting> s(particleShifting::New(sp, makeDict("shifting { type Xu; }")));
+        const vectorField x0(x);
+        const scalar m = s->apply(x, kind, isFree, nbr, 1, Umax, dt);
+        const vector exp(1.6875*ca*a);
+        const scalar err = mag(x[0] - exp);
+        check(err < 1e-15*L0 && mag(m - mag(exp)) < 1e-15*L0 && x[1] == x0[1] && x[2] == x0[2],
+            tag + ": Xu, particle crowded on one side moves 1.6875 C Umax dt into the gap",
+            fmt("shift %.6e m, expected %.6e m, error %.1e m", mag(x[0]), mag(exp), err));
+    }
+
+    // (2) surface: fluid 0 with wall neighbours at L0 a, -0.5 L0 a and
+    //     -L0 b (below). rbar = 5/6 L0, sum = (25/12) a + (25/36) b, surface
+    //     normal n = (-a + 2b)/sqrt(5) (away from the missing neighbours);
+    //     without the normal part: (35/18) a + (35/36) b
+    const vector expSurf(ca*((35.0/18.0)*a + (35.0/36.0)*b));
+    for (const bool selfFree : {true, false})
+    {
+        // selfFree: 0 is a free-surface particle; otherwise particle 1
+        // (fluid, free surface, below 0) makes 0 a near-surface particle
+        vectorField x(4);
+        x[0] = vector(Zero); x[1] = -L0*b; x[2] = L0*a; x[3] = -0.5*L0*a;
+        labelList kind(4, label(WALL));
+        boolList isFree(4, false);
+        kind[0] = FLUID;
+        if (selfFree) isFree[0] = true;
+        else { kind[1] = FLUID; isFree[1] = true; }
+        const label nFluid = selfFree ? 1 : 2;
+        cll.build(x, 1.05*L0, nbr);
+        const vectorField x0(x);
+
+        autoPtr<particleShifting> s(particleShifting::New(sp, makeDict("")));
+        s->apply(x, kind, isFree, nbr, nFluid, Umax, dt);
+        const scalar err = mag(x[0] - expSurf);
+        // particle 1 (fluid case) has the single neighbour 0 straight
+        // above: its shift is along its surface normal and removed
+        check(err < 1e-15*L0 && x[1] == x0[1] && x[2] == x0[2] && x[3] == x0[3],
+            tag + ": Xu, " + (selfFree ? "free-surface" : "near-surface")
+          + " particle moves only along the surface",
+            fmt("shift (%.6e, %.6e) m, expected (%.6e, ...), error ",
+                x[0] & a, x[0] & b, expSurf & a) + fmt("%.1e m", err));
+
+        if (selfFree)
+        {
+            vectorField y(x0);
+            autoPtr<particleShifting> s2
+            (
+                particleShifting::New(sp, makeDict("shifting { freeSurface no; }"))
+            );
+            const scalar m = s2->apply(y, kind, isFree, nbr, nFluid, Umax, dt);
+            check(m == 0 && nDifferent(y, x0) == 0,
+                tag + ": Xu with freeSurface no leaves free-surface particles alone",
+                fmt("largest shift %.1e m", m));
+        }
+    }
+
+    // (3) calm tank or C = 0: nothing moves
+    {
+        particleSet p = crowdedSet(sp, 6, L0, 0.3, 3);
+        cll.build(p.x, 2.1*L0, nbr);
+        vectorField x(p.x);
+        autoPtr<particleShifting> s(particleShifting::New(sp, makeDict("")));
+        autoPtr<particleShifting> s0(particleShifting::New(sp, makeDict("shifting { coefficient 0; }")));
+        const scalar m1 = s->apply(x, p.kind, p.isFree, nbr, p.nFluid, 0.0, dt);
+        const scalar m2 = s0->apply(x, p.kind, p.isFree, nbr, p.nFluid, Umax, dt);
+        check(m1 == 0 && m2 == 0 && nDifferent(x, p.x) == 0,
+            tag + ": Xu with Umax = 0 or coefficient 0 moves nothing",
+            fmt("largest shifts %.1e, %.1e m", m1, m2));
+    }
+
+    // (4) regular lattice: the sum vanishes at particles with a full,
+    //     symmetric neighbourhood
+    {
+        particleSet p = crowdedSet(sp, sp.twoD() ? 12 : 8, L0, 0, 5);
+        p.isFree = false;
+        cll.build(p.x, 2.1*L0, nbr);
+        vectorField x(p.x);
+        autoPtr<particleShifting> s(particleShifting::New(sp, makeDict("")));
+        s->apply(x, p.kind, p.isFree, nbr, p.nFluid, Umax, dt);
+        const label nFull = sp.twoD() ? 12 : 32;
+        scalar worst = 0;
+        label nInner = 0, nMoved = 0;
+        for (label i = 0; i < p.nFluid; ++i)
+        {
+            if (nbr.count(i) == nFull)
+            {
+                ++nInner;
+                worst = max(worst, mag(x[i] - p.x[i]));
+            }
+            else if (mag(x[i] - p.x[i]) > 0) ++nMoved;
+        }
+        check(nInner > 0 && worst < 1e-12*ca && nMoved > 0,
+            tag + ": Xu on a regular lattice leaves particles with full neighbourhoods in place",
+            fmt("%g with %g neighbours: largest shift %.1e m; ", nInner, nFull, worst)
+          + fmt("%g boundary particles moved", nMoved));
+    }
+}
+
+
+static void shiftingReferenceTest(const spaceInfo& sp, const word& tag)
+{
+    const scalar L0 = sp.L0, dt = 1e-3, Umax = 2.3;
+    particleSet s = crowdedSet(sp, sp.twoD() ? 24 : 10, L0, 0.45, 17);
+    cellLinkedList cll(sp);
+    neighbourList nbr;
+    cll.build(s.x, 2.1*L0, nbr);
+
+    for
+    (
+        const std::string& coeffs
+      : {std::string(""), std::string("coefficient 0.1; freeSurface no;")}
+    )
+    {
+        autoPtr<particleShifting> p
+        (
+            particleShifting::New(sp, makeDict("shifting { type Xu; " + coeffs + " }"))
+        );
+        const auto& m = dynamic_cast<const shiftingModels::Xu&>(*p);
+
+        vectorField x(s.x), xr(s.x);
+        const scalar d = p->apply(x, s.kind, s.isFree, nbr, s.nFluid, Umax, dt);
+        const scalar dr = refShifting
+        (
+            sp, m.coefficient(), m.shiftFreeSurface(), xr, s.kind, s.isFree, nbr,
+            s.nFluid, Umax, dt
+        );
+        const scalar d2 = p->apply(x, s.kind, s.isFree, nbr, s.nFluid, Umax, dt);
+        const scalar dr2 = refShifting
+        (
+            sp, m.coefficient(), m.shiftFreeSurface(), xr, s.kind, s.isFree, nbr,
+            s.nFluid, Umax, dt
+        );
+        check(d == dr && d2 == dr2 && d > 0 && nDifferent(x, xr) == 0,
+            tag + ", shifting {" + coeffs + "}: Xu bit for bit as the old code, two calls",
+            fmt("%g fluid, largest shift %.4g L0 / %.4g L0, ", s.nFluid, d/L0, d2/L0)
+          + fmt("%g differing", nDifferent(x, xr)));
+    }
+}
+
+
+int main(int argc, char* argv[])
+{
+    FatalIOError.throwExceptions();
+    FatalError.throwExceptions();
+
+    spaceInfo s3; s3.nDims = 3; s3.L0 = 0.01;
+    spaceInfo s2; s2.nDims = 2; s2.normal = 1; s2.c0 = 0; s2.c1 = 2; s2.L0 = 0.004;
+
+    selectionTest(s3);
+    errorTest(s3);
+    for (const spaceInfo* sp : {&s3, &s2})
+    {
+        const word tag(sp->twoD() ? "2D" : "3D");
+        noneTest(*sp, tag);
+        collisionHandTest(*sp, tag);
+        collisionReferenceTest(*sp, tag);
+        shiftingHandTest(*sp, tag);
+        shiftingReferenceTest(*sp, tag);
+    }
+
+    Info<< "testParticleModels: " << nFailed << " failed" << endl;
+    return nFailed ? 1 : 0;
+}
+
+
+// ************************************************************************* //
