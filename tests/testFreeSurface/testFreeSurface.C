@@ -617,6 +617,95 @@ static void contactLineChecks()
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
+//- markSparse: a tight cluster of fluid particles away from everything (a
+//  splash) is free surface even where the spoke test calls it interior;
+//  the interior of a full block is not touched
+static void sparseChecks(const spaceInfo& sp, const std::string& tag)
+{
+    const scalar L0 = sp.L0, re = 2.1*L0;
+    const label nLattice = sp.twoD() ? 12 : 32;
+    auto m = select("spoke", sp);
+
+    // A block of n^d lattice points and, far from it, a tight cluster (a
+    // splash): a centre particle and a shell around it at 0.6 L0 (2D: 5 on
+    // a ring, as in the splash that stopped the Lobovsky run, docs/
+    // impacts.md; 3D: 6 on the axes and 8 on the diagonals), so close that
+    // the shell's spheres cover all the centre's spoke points
+    const label n = 9;
+    DynamicList<vector> xs;
+    for (label k = 0; k < (sp.twoD() ? 1 : n); ++k)
+    for (label j = 0; j < n; ++j)
+    for (label i = 0; i < n; ++i)
+    {
+        vector p(Zero);
+        p[sp.c0] = i*L0;
+        p[sp.c1] = j*L0;
+        if (!sp.twoD()) p[sp.normal] = k*L0;
+        xs.append(p);
+    }
+    const label nBlock = xs.size();
+    vector c(Zero);
+    c[sp.c0] = 50*L0;
+    xs.append(c);
+    if (sp.twoD())
+    {
+        for (label q = 0; q < 5; ++q)
+        {
+            vector p(c);
+            p[sp.c0] += 0.6*L0*std::cos(2*M_PI*q/5);
+            p[sp.c1] += 0.6*L0*std::sin(2*M_PI*q/5);
+            xs.append(p);
+        }
+    }
+    else
+    {
+        for (direction a = 0; a < 3; ++a)
+        for (const scalar s : {-1.0, 1.0})
+        {
+            vector p(c);
+            p[a] += s*0.6*L0;
+            xs.append(p);
+        }
+        for (const scalar sx : {-1.0, 1.0})
+        for (const scalar sy : {-1.0, 1.0})
+        for (const scalar sz : {-1.0, 1.0})
+        {
+            xs.append(c + 0.6*L0/std::sqrt(3.0)*vector(sx, sy, sz));
+        }
+    }
+    const label nCluster = xs.size() - nBlock;
+    vectorField x(xs);
+    labelList kind(x.size(), label(FLUID));
+    cellLinkedList cll(sp);
+    neighbourList nbr;
+    cll.build(x, re, nbr);
+    boolList isFree;
+    m->detect(x, kind, nbr, isFree);
+    // The spoke test's view of the cluster, then markSparse's
+    label spokeFree = 0;
+    for (label i = nBlock; i < x.size(); ++i) spokeFree += isFree[i];
+    boolList before(isFree);
+    m->markSparse(kind, nbr, nLattice, isFree);
+    label clusterFree = 0, blockChanged = 0;
+    for (label i = nBlock; i < x.size(); ++i) clusterFree += isFree[i];
+    for (label i = 0; i < nBlock; ++i)
+    {
+        if (isFree[i] != before[i] && nbr.end(i) - nbr.begin(i) >= nLattice/2)
+        {
+            ++blockChanged;
+        }
+    }
+    check(!before[nBlock] && clusterFree == nCluster && blockChanged == 0,
+        tag + ": a tight splash the spoke test calls interior at its centre is free"
+        " surface after markSparse (fewer than half the "
+        + std::to_string(nLattice) + " lattice neighbours); no particle with more changed",
+        fmt("cluster of %g: %g flagged by the spoke test, %g after markSparse; ",
+            nCluster, spokeFree, clusterFree)
+      + std::string(before[nBlock] ? "centre free by spoke; " : "centre interior by spoke; ")
+      + fmt("block particles with >= half the neighbours changed: %g", blockChanged));
+}
+
+
 int main()
 {
     FatalError.throwExceptions();
@@ -785,6 +874,9 @@ int main()
             "numberDensity beta = 1.5: FatalIOError naming 'beta'",
             "message: " + msg);
     }
+
+    sparseChecks(make3D(0.01), "3D");
+    sparseChecks(make2D(0.01), "2D");
 
     std::printf("%s: %d check(s) failed\n",
         nFailed() ? "FAILED" : "ALL PASSED", nFailed());

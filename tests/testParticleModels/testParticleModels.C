@@ -135,7 +135,7 @@ static scalar refShifting
     const spaceInfo& space_, const scalar coeff_, const bool surface_,
     vectorField& x, const UList<label>& kind, const boolList& isFree,
     const neighbourList& nbr, const label nFluid, const scalar Umax,
-    const scalar dt
+    const scalar dt, const scalar capL0 = 0.1
 )
 {
     if (coeff_ == 0 || Umax*dt <= 0)
@@ -190,6 +190,11 @@ static scalar refShifting
                 }
             }
             d = space_.project(d);
+        }
+        // The cap of 2026-12-17 (shifting maxShift, in L0)
+        if (mag(d) > capL0*space_.L0)
+        {
+            d *= capL0*space_.L0/mag(d);
         }
         dr_[i] = d;
         maxShift = max(maxShift, mag(d));
@@ -358,7 +363,7 @@ static void selectionTest(const spaceInfo& sp)
         );
         const auto* m = dynamic_cast<const shiftingModels::Xu*>(s.get());
         check(s->type() == "Xu" && m && m->coefficient() == 0.1 && !m->shiftFreeSurface()
-            && info(*s) == "shifting: Xu (Xu et al. 2009, coefficient 0.1)\n",
+            && info(*s) == "shifting: Xu (Xu et al. 2009, coefficient 0.1, at most 0.1 L0 per step)\n",
             "shifting without type: Xu with the coefficients given",
             info(*s).substr(0, info(*s).size() - 1));
     }
@@ -370,7 +375,7 @@ static void selectionTest(const spaceInfo& sp)
         const auto* m = dynamic_cast<const shiftingModels::Xu*>(s.get());
         check(s->type() == "Xu" && m && m->coefficient() == 0.02 && m->shiftFreeSurface()
             && info(*s)
-            == "shifting: Xu (Xu et al. 2009, coefficient 0.02, free-surface particles along the surface)\n",
+            == "shifting: Xu (Xu et al. 2009, coefficient 0.02, at most 0.1 L0 per step, free-surface particles along the surface)\n",
             "shifting { type Xu; coefficient 0.02; } selects Xu",
             info(*s).substr(0, info(*s).size() - 1));
     }
@@ -705,6 +710,58 @@ static void shiftingHandTest(const spaceInfo& sp, const word& tag)
 }
 
 
+//- Two particles 1e-9 L0 apart in a lattice: the pair term alone would
+//  shift them by about 1e16 L0; the cap keeps each at maxShift L0
+static void shiftingCapTest(const spaceInfo& sp, const word& tag)
+{
+    const scalar L0 = sp.L0, dt = 1e-3, Umax = 2.0;
+    particleSet s = crowdedSet(sp, sp.twoD() ? 24 : 10, L0, 0.0, 3);
+    // The fluid particle nearest to the centroid, and another one put
+    // next to it
+    vector centre(Zero);
+    for (label i = 0; i < s.nFluid; ++i) centre += s.x[i]/s.nFluid;
+    label i0 = 0;
+    for (label i = 0; i < s.nFluid; ++i)
+    {
+        if (mag(s.x[i] - centre) < mag(s.x[i0] - centre)) i0 = i;
+    }
+    const label i1 = (i0 == 0) ? 1 : 0;
+    s.x[i1] = s.x[i0] + vector(1e-9*L0, 0, 0);
+    s.isFree = false;
+    cellLinkedList cll(sp);
+    neighbourList nbr;
+    cll.build(s.x, 2.1*L0, nbr);
+    for (const scalar cap : {0.1, 0.25})
+    {
+        autoPtr<particleShifting> p
+        (
+            particleShifting::New
+            (
+                sp, makeDict("shifting { type Xu; maxShift " + Foam::name(cap) + "; }")
+            )
+        );
+        vectorField x(s.x);
+        const scalar d = p->apply(x, s.kind, s.isFree, nbr, s.nFluid, Umax, dt);
+        scalar largest = 0;
+        forAll(x, i) largest = max(largest, mag(x[i] - s.x[i]));
+        check(mag(d - cap*L0) < 1e-12*L0 && mag(largest - cap*L0) < 1e-12*L0,
+            tag + ": Xu shift of a nearly coincident pair capped at maxShift "
+          + Foam::name(cap) + " L0",
+            fmt("reported %.6g L0, largest move %.6g L0", d/L0, largest/L0));
+    }
+    bool threw = false;
+    try
+    {
+        particleShifting::New(sp, makeDict("shifting { type Xu; maxShift 0.7; }"));
+    }
+    catch (const Foam::IOerror& e)
+    {
+        threw = std::string(e.message()).find("maxShift") != std::string::npos;
+    }
+    check(threw, tag + ": maxShift 0.7 (above 0.5 L0) is an error naming the entry", "");
+}
+
+
 static void shiftingReferenceTest(const spaceInfo& sp, const word& tag)
 {
     const scalar L0 = sp.L0, dt = 1e-3, Umax = 2.3;
@@ -764,6 +821,7 @@ int main(int argc, char* argv[])
         collisionReferenceTest(*sp, tag);
         shiftingHandTest(*sp, tag);
         shiftingReferenceTest(*sp, tag);
+        shiftingCapTest(*sp, tag);
     }
 
     Info<< "testParticleModels: " << nFailed << " failed" << endl;

@@ -118,9 +118,32 @@ for key in sorted(groups):
                 % (" ".join(starts), len(t), t[0], t[-1], bool(np.all(dt > 0)), t1, across,
                    ref))
 
-# The list of peaks printed
-peaks = [l for l in log("log.cpmPlot").splitlines() if l.startswith("peak ")]
-ok &= check(len(peaks) >= 2, "the largest pressure peaks are listed", "; ".join(peaks[:2]))
+# The list of peaks: on a record with known peaks (the run's own pressure may rise without a
+# local maximum in its 0.3 s), written in the probes' format: p = 1 kPa sin(2 pi t / 0.1 s) for
+# t in [0, 0.35] s with a 5 kPa sample at t = 0.2 s in probe 0 and 3 kPa at t = 0.3 s in probe 1
+import subprocess
+syn = os.path.join(root, "peaksSynthetic")
+pdir = os.path.join(syn, "postProcessing", "sensors", "0")
+os.makedirs(pdir, exist_ok=True)
+with open(os.path.join(pdir, "p"), "w") as f:
+    f.write("# Probe 0 (0 0 0)  # A\n# Probe 1 (0 0 0.1)  # B\n#         Probe   0   1\n#          Time\n")
+    for k in range(1, 351):
+        t = 0.001 * k
+        a = b = 1000.0 * np.sin(2 * np.pi * t / 0.1)
+        if k == 200:
+            a = 5000.0
+        if k == 300:
+            b = 3000.0
+        f.write("%.6g %.9g %.9g\n" % (t, a, b))
+r = subprocess.run([os.path.join(top, "bin", "cpmPlot"), "-case", syn, "-peaks", "2"],
+                   stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
+peaks = [l for l in r.stdout.splitlines() if l.startswith("peak ")]
+want = ["peak 1 of sensors/A: p = 5000 Pa at t = 0.2 s", "peak 1 of sensors/B: p = 3000 Pa at t = 0.3 s"]
+ok &= check(r.returncode == 0 and all(w in peaks for w in want),
+            "the largest pressure peaks are listed (a record with known peaks)",
+            "status %d; %s" % (r.returncode, "; ".join(peaks[:4])))
+runPeaks = [l for l in log("log.cpmPlot").splitlines() if l.startswith("peak ")]
+print("INFO: peaks listed for the run: %d (%s)" % (len(runPeaks), "; ".join(runPeaks[:2])))
 
 # -gauges: the pair chosen, other size
 ok &= check(rcPair == "0", "cpmPlot -gauges E2 E1 -size 800x500", "exit status %s" % rcPair)

@@ -66,6 +66,10 @@ protected:
 
         dictionary coeffs_;
 
+        //- Share of the full lattice's neighbour count below which a fluid
+        //  particle is free surface whatever the model says
+        scalar minNeighbourFraction_;
+
 
 public:
 
@@ -123,6 +127,18 @@ public:
             boolList& isFree,
             const tankSolid* walls = nullptr
         ) const = 0;
+
+        //- Also flag the fluid particles with fewer neighbours than
+        //  minNeighbourFraction x nLattice (the full lattice's count within
+        //  r_e): a few particles of a splash that cover each other's spokes
+        //  are no interior; their Laplacian rows are near-singular
+        void markSparse
+        (
+            const UList<label>& kind,
+            const neighbourList& nbr,
+            const label nLattice,
+            boolList& isFree
+        ) const;
 
         //- One line for the log: the model and its parameters
         virtual void writeInfo(Ostream& os) const = 0;

@@ -21,7 +21,7 @@ Usage
         File                   | Entry                 | Default
         system/fvSolution      | solvers.p{}           | (required)
         system/fvSolution      | solvers.p.fallback    | direct (none: off)
-        constant/cpmProperties | pressureSource        | density
+        constant/cpmProperties | pressureSource        | incremental
         constant/cpmProperties | densityRelaxation     | 0.05 (incremental)
         constant/cpmProperties | wallPressureExtrapolation | fluidAcceleration
         constant/cpmProperties | clampNegativePressure | no

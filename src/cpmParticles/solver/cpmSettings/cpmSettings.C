@@ -95,6 +95,7 @@ Foam::cpm::cpmSettings::cpmSettings(const Time& runTime)
     space_(),
     re_(0),
     nWallLayers_(0),
+    nLattice_(0),
     rho0_(0),
     nu_(0),
     g_(Zero),
@@ -154,6 +155,19 @@ Foam::cpm::cpmSettings::cpmSettings(const Time& runTime)
     }
 
     nWallLayers_ = readWallLayers();
+
+    // Lattice points within r_e of one (2D: in its plane)
+    {
+        const label m = label(reByL0) + 1;
+        const label mz = space_.twoD() ? 0 : m;
+        for (label i = -m; i <= m; ++i)
+        for (label j = -m; j <= m; ++j)
+        for (label k = -mz; k <= mz; ++k)
+        {
+            const label r2 = i*i + j*j + k*k;
+            if (r2 > 0 && r2 < sqr(reByL0)) ++nLattice_;
+        }
+    }
 
     {
         const uniformDimensionedVectorField g

@@ -79,6 +79,9 @@ class cpmSettings
 
         label nWallLayers_;
 
+        //- Neighbours of a particle of the full lattice (within r_e)
+        label nLattice_;
+
         scalar rho0_;
         scalar nu_;
 
@@ -151,6 +154,9 @@ public:
         scalar re() const { return re_; }
 
         label nWallLayers() const { return nWallLayers_; }
+
+        //- Neighbours of a particle of the full lattice (within r_e)
+        label nLattice() const { return nLattice_; }
 
         scalar rho0() const { return rho0_; }
         scalar nu() const { return nu_; }

@@ -174,6 +174,7 @@ bool Foam::cpm::cpmSolver::updateGeometry()
 
     weight_.density(x, nbr_, mass_, cloud_.rho());
     freeSurface_->detect(x, kind, nbr_, isFree_, &walls_.solid());
+    freeSurface_->markSparse(kind, nbr_, settings_.nLattice(), isFree_);
     time.freeSurface = cpmDiagnostics::lap(t0);
 
     ops_.update(x, kind, nbr_, &isFree_);

@@ -34,8 +34,16 @@ Foam::cpm::shiftingModels::Xu::Xu
 :
     particleShifting(space, dict),
     coeff_(dict.getOrDefault<scalar>("coefficient", 0.04)),
-    surface_(dict.getOrDefault<bool>("freeSurface", true))
+    surface_(dict.getOrDefault<bool>("freeSurface", true)),
+    maxShift_(dict.getOrDefault<scalar>("maxShift", 0.1))
 {
+    if (!(maxShift_ > 0 && maxShift_ <= 0.5))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'maxShift' is " << maxShift_
+            << ": expected a value in (0, 0.5] (units of spacing)"
+            << exit(FatalIOError);
+    }
     if (coeff_ < 0 || coeff_ > 1)
     {
         FatalIOErrorInFunction(dict)
@@ -65,6 +73,7 @@ Foam::scalar Foam::cpm::shiftingModels::Xu::apply
 
     dr_.resize(nFluid);
     const scalar ca = coeff_*Umax*dt;
+    const scalar dMax = maxShift_*space_.L0;
     scalar maxShift = 0;
 
     #pragma omp parallel for schedule(static) reduction(max:maxShift)
@@ -111,6 +120,14 @@ Foam::scalar Foam::cpm::shiftingModels::Xu::apply
                 }
             }
             d = space_.project(d);
+
+            // The pair term has no bound when two particles nearly
+            // coincide: cap the shift, keeping its direction
+            const scalar md = mag(d);
+            if (md > dMax)
+            {
+                d *= dMax/md;
+            }
         }
         dr_[i] = d;
         maxShift = max(maxShift, mag(d));
@@ -129,6 +146,7 @@ Foam::scalar Foam::cpm::shiftingModels::Xu::apply
 void Foam::cpm::shiftingModels::Xu::writeInfo(Ostream& os) const
 {
     os  << "shifting: Xu (Xu et al. 2009, coefficient " << coeff_
+        << ", at most " << maxShift_ << " L0 per step"
         << (surface_ ? ", free-surface particles along the surface" : "")
         << ")" << nl;
 }

@@ -43,6 +43,7 @@ Usage
         type        | Xu                                               | no    | Xu
         coefficient | C, 0 <= C <= 1 (Xu et al.: 0.01 - 0.1)           | no    | 0.04
         freeSurface | shift free-surface particles (along the surface) | no    | yes
+        maxShift    | largest shift per step [L0], 0 < x <= 0.5          | no    | 0.1
     \endtable
 
 SourceFiles
@@ -79,6 +80,9 @@ class Xu
 
         //- Shift free-surface particles too (along the surface only)
         bool surface_;
+
+        //- Largest shift of a particle in one step, in units of L0
+        scalar maxShift_;
 
         //- Shift of each fluid particle (work array)
         DynamicList<vector> dr_;

@@ -24,7 +24,7 @@ Description
 Usage
     \table
         Property          | Description                   | Required | Default
-        pressureSource    | incremental                   | yes      |
+        pressureSource    | incremental                   | no       | incremental
         densityRelaxation | gamma, in (0, 1]              | no       | 0.05
     \endtable
 

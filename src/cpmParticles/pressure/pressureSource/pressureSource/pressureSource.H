@@ -15,7 +15,7 @@ Usage
     In constant/cpmProperties:
     \table
         Property        | Description                     | Required | Default
-        pressureSource  | density or incremental          | no       | density
+        pressureSource  | incremental or density          | no       | incremental
     \endtable
 
 SourceFiles

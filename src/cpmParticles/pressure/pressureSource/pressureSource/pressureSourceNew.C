@@ -17,7 +17,7 @@ Foam::autoPtr<Foam::cpm::pressureSource> Foam::cpm::pressureSource::New
 {
     const word modelType
     (
-        cpmDict.getOrDefault<word>("pressureSource", "density")
+        cpmDict.getOrDefault<word>("pressureSource", "incremental")
     );
 
     auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
