@@ -13,11 +13,10 @@ Description
       - selection by 'type', the defaults without sub-dictionary or 'type'
         (MPS, Xu) and the coefficients read;
       - none changes nothing on a crowded particle set;
-      - MPS and Xu on small sets against values worked out by hand, and
-        on crowded random sets (2D and 3D, fluid and wall particles, free
-        surface flags) bit for bit against the code of the models before
-        they became selectable (refCollision, refShifting below: copied
-        from particleCollision.C / particleShifting.C as of commit 33ca8e6);
+      - MPS and Xu on small sets against values worked out by hand (their
+        equality with the code before they became selectable was checked
+        when they were split, 2026-12-17: commit 166af56);
+      - the shift of a nearly coincident pair is capped at maxShift L0;
       - MPS conserves the momentum of fluid-fluid pairs, Xu does not move
         interior particles of a regular lattice;
       - an unknown type, the old 'active' entry, a non-dictionary entry and
@@ -34,27 +33,11 @@ Description
 #include "OStringStream.H"
 #include "Random.H"
 #include "IOstreams.H"
+#include "cpmTestHarness.H"
 
 using namespace Foam;
 using namespace Foam::cpm;
-
-static label nFailed = 0;
-
-static void check(const bool ok, const std::string& what, const std::string& figures)
-{
-    Info<< (ok ? "PASS: " : "FAIL: ") << what.c_str() << " (" << figures.c_str() << ")" << nl;
-    if (!ok) ++nFailed;
-}
-
-static std::string fmt
-(
-    const char* f, double a = 0, double b = 0, double c = 0, double d = 0
-)
-{
-    char buf[256];
-    snprintf(buf, sizeof buf, f, a, b, c, d);
-    return buf;
-}
+using namespace Foam::cpm::test;
 
 static dictionary makeDict(const std::string& text)
 {
@@ -74,139 +57,6 @@ static std::string info(const particleShifting& m)
     OStringStream os;
     m.writeInfo(os);
     return os.str();
-}
-
-
-// * * * * * * * * * * Reference: the models before the change * * * * * * * //
-
-//- particleCollision::apply as of 33ca8e6 with active yes: the loops
-//  verbatim (comments dropped, the work array local)
-static label refCollision
-(
-    const spaceInfo& space_, const scalar distance_, const scalar restitution_,
-    vectorField& x, vectorField& U, const UList<label>& kind,
-    const neighbourList& nbr, const label nFluid, const scalar dt
-)
-{
-    DynamicList<vector> dU_;
-    dU_.resize(nFluid);
-    const scalar d2 = distance_*distance_;
-    const scalar e = restitution_;
-    label nHit = 0;
-
-    #pragma omp parallel for schedule(static) reduction(+:nHit)
-    for (label i = 0; i < nFluid; ++i)
-    {
-        vector dUi(Zero);
-        for (label k = nbr.begin(i); k < nbr.end(i); ++k)
-        {
-            const label j = nbr[k];
-            const vector r(x[j] - x[i]);
-            const scalar r2 = magSqr(r);
-            if (r2 >= d2 || r2 < VSMALL) continue;
-
-            const vector n(r/std::sqrt(r2));
-            const scalar vn = (U[i] - U[j]) & n;
-            if (vn <= 0) continue;
-
-            const scalar share = (kind[j] == WALL) ? 1.0 : 0.5;
-            dUi -= share*(1 + e)*vn*n;
-        }
-        dU_[i] = dUi;
-        if (magSqr(dUi) > 0) ++nHit;
-    }
-
-    #pragma omp parallel for schedule(static)
-    for (label i = 0; i < nFluid; ++i)
-    {
-        const vector dUi(space_.project(dU_[i]));
-        U[i] += dUi;
-        x[i] += dt*dUi;
-    }
-
-    return nHit;
-}
-
-
-//- particleShifting::apply as of 33ca8e6 with active yes: the loops
-//  verbatim (comments dropped, the work array local)
-static scalar refShifting
-(
-    const spaceInfo& space_, const scalar coeff_, const bool surface_,
-    vectorField& x, const UList<label>& kind, const boolList& isFree,
-    const neighbourList& nbr, const label nFluid, const scalar Umax,
-    const scalar dt, const scalar capL0 = 0.1
-)
-{
-    if (coeff_ == 0 || Umax*dt <= 0)
-    {
-        return 0;
-    }
-
-    DynamicList<vector> dr_;
-    dr_.resize(nFluid);
-    const scalar ca = coeff_*Umax*dt;
-    scalar maxShift = 0;
-
-    #pragma omp parallel for schedule(static) reduction(max:maxShift)
-    for (label i = 0; i < nFluid; ++i)
-    {
-        vector d(Zero);
-        const label b = nbr.begin(i), e = nbr.end(i);
-        if ((surface_ || !isFree[i]) && e > b)
-        {
-            scalar rbar = 0;
-            bool nearSurface = isFree[i];
-            vector toNeighbours(Zero);
-            for (label k = b; k < e; ++k)
-            {
-                const label j = nbr[k];
-                const vector r(x[i] - x[j]);
-                rbar += mag(r);
-                toNeighbours -= r;
-                if (kind[j] == FLUID && isFree[j]) nearSurface = true;
-            }
-            rbar /= (e - b);
-            const scalar rbar2 = rbar*rbar;
-
-            for (label k = b; k < e; ++k)
-            {
-                const vector r(x[i] - x[nbr[k]]);
-                const scalar r2 = magSqr(r);
-                if (r2 > VSMALL)
-                {
-                    d += (rbar2/r2)*r/std::sqrt(r2);
-                }
-            }
-            d *= ca;
-
-            if (nearSurface)
-            {
-                const scalar m = mag(toNeighbours);
-                if (m > VSMALL)
-                {
-                    const vector n(-toNeighbours/m);
-                    d -= (d & n)*n;
-                }
-            }
-            d = space_.project(d);
-        }
-        // The cap of 2026-12-17 (shifting maxShift, in L0)
-        if (mag(d) > capL0*space_.L0)
-        {
-            d *= capL0*space_.L0/mag(d);
-        }
-        dr_[i] = d;
-        maxShift = max(maxShift, mag(d));
-    }
-
-    #pragma omp parallel for schedule(static)
-    for (label i = 0; i < nFluid; ++i)
-    {
-        x[i] += dr_[i];
-    }
-
-    return maxShift;
 }
 
 
@@ -537,42 +387,12 @@ static void collisionHandTest(const spaceInfo& sp, const word& tag)
 }
 
 
-static void collisionReferenceTest(const spaceInfo& sp, const word& tag)
+//- MPS on a fluid-only crowded set: each pair gets equal and opposite
+//  impulses, so the momentum is conserved
+static void collisionMomentumTest(const spaceInfo& sp, const word& tag)
 {
     const scalar L0 = sp.L0, dt = 1e-3;
-    particleSet s = crowdedSet(sp, sp.twoD() ? 24 : 10, L0, 0.45, 11);
     cellLinkedList cll(sp);
-    neighbourList nbr;
-    cll.build(s.x, 2.1*L0, nbr);
-
-    for (const std::string& coeffs : {std::string(""), std::string("distance 0.7; restitution 0.9;")})
-    {
-        autoPtr<particleCollision> c
-        (
-            particleCollision::New(sp, makeDict("collision { type MPS; " + coeffs + " }"))
-        );
-        const auto& m = dynamic_cast<const collisionModels::MPS&>(*c);
-
-        vectorField x(s.x), U(s.U), xr(s.x), Ur(s.U);
-        const label n = c->apply(x, U, s.kind, nbr, s.nFluid, dt);
-        const label nr = refCollision
-        (
-            sp, m.distance(), m.restitution(), xr, Ur, s.kind, nbr, s.nFluid, dt
-        );
-        // twice: the work array is reused
-        const label n2 = c->apply(x, U, s.kind, nbr, s.nFluid, dt);
-        const label nr2 = refCollision
-        (
-            sp, m.distance(), m.restitution(), xr, Ur, s.kind, nbr, s.nFluid, dt
-        );
-        check(n == nr && n2 == nr2 && n > 0 && nDifferent(x, xr) == 0 && nDifferent(U, Ur) == 0,
-            tag + ", collision {" + coeffs + "}: MPS bit for bit as the old code, two calls",
-            fmt("%g fluid, %g / %g changed, %g differing", s.nFluid, n, n2,
-                nDifferent(x, xr) + nDifferent(U, Ur)));
-    }
-
-    // Momentum of a fluid-only set: each pair gets equal and opposite
-    // impulses
     {
         particleSet f = crowdedSet(sp, sp.twoD() ? 24 : 10, L0, 0.45, 13);
         f.nFluid = f.x.size();
@@ -762,47 +582,6 @@ static void shiftingCapTest(const spaceInfo& sp, const word& tag)
 }
 
 
-static void shiftingReferenceTest(const spaceInfo& sp, const word& tag)
-{
-    const scalar L0 = sp.L0, dt = 1e-3, Umax = 2.3;
-    particleSet s = crowdedSet(sp, sp.twoD() ? 24 : 10, L0, 0.45, 17);
-    cellLinkedList cll(sp);
-    neighbourList nbr;
-    cll.build(s.x, 2.1*L0, nbr);
-
-    for
-    (
-        const std::string& coeffs
-      : {std::string(""), std::string("coefficient 0.1; freeSurface no;")}
-    )
-    {
-        autoPtr<particleShifting> p
-        (
-            particleShifting::New(sp, makeDict("shifting { type Xu; " + coeffs + " }"))
-        );
-        const auto& m = dynamic_cast<const shiftingModels::Xu&>(*p);
-
-        vectorField x(s.x), xr(s.x);
-        const scalar d = p->apply(x, s.kind, s.isFree, nbr, s.nFluid, Umax, dt);
-        const scalar dr = refShifting
-        (
-            sp, m.coefficient(), m.shiftFreeSurface(), xr, s.kind, s.isFree, nbr,
-            s.nFluid, Umax, dt
-        );
-        const scalar d2 = p->apply(x, s.kind, s.isFree, nbr, s.nFluid, Umax, dt);
-        const scalar dr2 = refShifting
-        (
-            sp, m.coefficient(), m.shiftFreeSurface(), xr, s.kind, s.isFree, nbr,
-            s.nFluid, Umax, dt
-        );
-        check(d == dr && d2 == dr2 && d > 0 && nDifferent(x, xr) == 0,
-            tag + ", shifting {" + coeffs + "}: Xu bit for bit as the old code, two calls",
-            fmt("%g fluid, largest shift %.4g L0 / %.4g L0, ", s.nFluid, d/L0, d2/L0)
-          + fmt("%g differing", nDifferent(x, xr)));
-    }
-}
-
-
 int main(int argc, char* argv[])
 {
     FatalIOError.throwExceptions();
@@ -818,14 +597,12 @@ int main(int argc, char* argv[])
         const word tag(sp->twoD() ? "2D" : "3D");
         noneTest(*sp, tag);
         collisionHandTest(*sp, tag);
-        collisionReferenceTest(*sp, tag);
+        collisionMomentumTest(*sp, tag);
         shiftingHandTest(*sp, tag);
-        shiftingReferenceTest(*sp, tag);
         shiftingCapTest(*sp, tag);
     }
 
-    Info<< "testParticleModels: " << nFailed << " failed" << endl;
-    return nFailed ? 1 : 0;
+    return summary("testParticleModels");
 }
 
 

@@ -39,28 +39,12 @@ def readTable(path, sep=None, skip=1):
     return rows
 
 
-def readProbes(case, name):
-    """time, list of per-probe values, from postProcessing/<name>/<t0>/p (restarts concatenated)."""
+def readSeries(case, name, fileName):
+    """time, list of per-column values, from postProcessing/<name>/<t0>/<fileName> (restarts concatenated)."""
     base = os.path.join(case, "postProcessing", name)
     out = {}
     for t0 in sorted(os.listdir(base), key=float):
-        for line in open(os.path.join(base, t0, "p")):
-            if line.startswith("#") or not line.strip():
-                continue
-            v = line.split()
-            try:
-                out[float(v[0])] = [float(x) for x in v[1:]]
-            except ValueError:
-                pass
-    ts = sorted(out)
-    return ts, [out[t] for t in ts]
-
-
-def readGauges(case, name):
-    base = os.path.join(case, "postProcessing", name)
-    out = {}
-    for t0 in sorted(os.listdir(base), key=float):
-        for line in open(os.path.join(base, t0, "height.dat")):
+        for line in open(os.path.join(base, t0, fileName)):
             if line.startswith("#") or not line.strip():
                 continue
             v = line.split()
@@ -96,7 +80,7 @@ def main():
     tScale = math.sqrt(g / H)
     pScale = rho * g * H
 
-    ts, ps = readProbes(case, "sensors")
+    ts, ps = readSeries(case, "sensors", "p")
     tstar = [t * tScale for t in ts]
     p2 = [v[1] / pScale for v in ps]
     print("case %s: L0 = %g m (H/L0 = %.0f), %d samples of the sensors, t* up to %.3f"
@@ -152,7 +136,7 @@ def main():
               "%.3f (run 5: %.3f)" % (k + 1, (3, 15, 30, 80)[k], sim[iS], tstar[iS], ep[iE], et[iE],
                                       sum(mS) / max(len(mS), 1), sum(mE) / max(len(mE), 1)))
 
-    gt, gh = readGauges(case, "levels")
+    gt, gh = readSeries(case, "levels", "height.dat")
     gts = [t * tScale for t in gt]
     for k, fname in ((1, "H2_3"), (2, "H3_3"), (3, "H4_4")):
         rec = readTable(os.path.join(data, "water_level", "Fig16_WaterLevels_%s.dat" % fname))
