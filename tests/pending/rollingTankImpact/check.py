@@ -184,13 +184,19 @@ def main():
         cc.check(False, "rollingTankImpact: the run reaches endTime %.4f s with exit status 0" % endTime,
                  "status %d, no sensor record %s" % (rc, os.path.join(base, "p")))
         return False
-    ts, P = readProbeFile(os.path.join(base, "p"))
-    tsPt, PPt = readProbeFile(os.path.join(base, "pPoint"))
-    tsN, NP = readProbeFile(os.path.join(base, "nParticles"))
-    if not ts or len(P) < 4 or tsPt != ts or tsN != ts or len(PPt) < 4 or len(NP) < 4:
+    recs = [readProbeFile(os.path.join(base, f)) for f in ("p", "pPoint", "nParticles")]
+    # the samples all three files hold (a run stopped while writing leaves one a line short)
+    common = set(recs[0][0]) & set(recs[1][0]) & set(recs[2][0])
+    if not common or min(len(r[1]) for r in recs) < 4:
         cc.check(False, "rollingTankImpact: the sensor record is complete",
-                 "%d samples of p, %d of pPoint, %d of nParticles" % (len(ts), len(tsPt), len(tsN)))
+                 "%d samples of p, %d of pPoint, %d of nParticles" % tuple(len(r[0]) for r in recs))
         return False
+    cut = []
+    for tr, cols in recs:
+        keep = [i for i, t in enumerate(tr) if t in common]
+        cut.append([[c[i] for i in keep] for c in cols])
+    ts = sorted(common)
+    P, PPt, NP = cut
     dts = sorted(ts[i + 1] - ts[i] for i in range(len(ts) - 1))
     print("case %s: L = %g m, d = %g m, L0 = %g m (d = %.0f L0), omega = %.4f rad/s (T = %.4f s), "
           "%d samples up to t = %.4f s (%.2f T), dt median %.3g ms, min %.3g ms; wall time %s s"
