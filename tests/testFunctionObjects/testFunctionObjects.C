@@ -1308,7 +1308,24 @@ static void checkSearch(const fileName& root)
         );
     }
 
-    // 3. Probes: the function object against the O(N) evaluation
+    // 3. Probes: the function object against the O(N) evaluation, at the
+    // points in the tank or on its walls (one outside is an input error)
+    {
+        DynamicList<point> in;
+        for (const point& q : pts)
+        {
+            if
+            (
+                q.x() >= 0 && q.x() <= 0.4 && q.z() >= 0 && q.z() <= 0.4
+             && (twoD || (q.y() >= 0 && q.y() <= 0.2))
+            )
+            {
+                in.append(q);
+            }
+        }
+        pts.transfer(in);
+    }
+    const label nIn = pts.size();
     dictionary probeDict;
     probeDict.add("type", word("cpmProbes"));
     probeDict.add("fixedToTank", false);
@@ -1319,11 +1336,11 @@ static void checkSearch(const fileName& root)
     functionObjects::cpmProbes probes("jitterProbes", runTime, probeDict);
 
     probes.execute();
-    scalarField pRef(nPts);
-    labelList nRef(nPts);
+    scalarField pRef(nIn);
+    labelList nRef(nIn);
     {
         DynamicList<label> near;
-        for (label k = 0; k < nPts; ++k)
+        for (label k = 0; k < nIn; ++k)
         {
             pRef[k] = bruteForce::probe
             (
@@ -1334,7 +1351,7 @@ static void checkSearch(const fileName& root)
     {
         scalar worst = 0;
         label nExact = 0, nWetProbes = 0, nBadCount = 0;
-        for (label k = 0; k < nPts; ++k)
+        for (label k = 0; k < nIn; ++k)
         {
             const scalar d = mag(probes.values()[k] - pRef[k]);
             worst = max(worst, d/max(mag(pRef[k]), scalar(1)));
@@ -1344,11 +1361,11 @@ static void checkSearch(const fileName& root)
         }
         check
         (
-            worst <= 1e-12 && nBadCount == 0 && nWetProbes > nPts/4
-         && nWetProbes < nPts,
+            worst <= 1e-12 && nBadCount == 0 && nWetProbes > nIn/4
+         && nWetProbes < nIn,
             caseName + ": probes with the cell list read what the loop over"
             " all particles reads",
-            figs(nPts, " probes (", nWetProbes, " wet), max rel. difference ",
+            figs(nIn, " probes (", nWetProbes, " wet), max rel. difference ",
                 worst, ", ", nExact, " bitwise equal, ", nBadCount,
                 " particle counts differ")
         );

@@ -591,8 +591,10 @@ int main(int argc, char *argv[])
         OFstream os(caseDir/"system"/"controlDict");
         os  << "FoamFile { version 2.0; format ascii; class dictionary;"
             << " object controlDict; }\n"
-            << "application cpmSloshFoam;\nstartFrom startTime;\nstartTime 0;\n"
-            << "stopAt endTime;\nendTime 1;\ndeltaT 0.01;\n"
+            // Within the tables' range [tab0, tab1]: tankMotion checks at
+            // construction that they cover the run
+            << "application cpmSloshFoam;\nstartFrom startTime;\nstartTime 0.5;\n"
+            << "stopAt endTime;\nendTime 4.5;\ndeltaT 0.01;\n"
             << "writeControl timeStep;\nwriteInterval 100;\n"
             << "runTimeModifiable false;\n";
     }

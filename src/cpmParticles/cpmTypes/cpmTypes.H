@@ -150,6 +150,45 @@ EnumType readChoice
 }
 
 
+//- Stop with a FatalIOError when dict holds an entry that is not one of
+//  valid: a typo ("spaceing") would otherwise be ignored silently and the
+//  default used. The message names the entry, its line, the closest valid
+//  keyword and lists them all. Entries whose keyword starts with '_' are
+//  the user's own macro variables (for $name expansion) and are allowed.
+void checkKeywords(const dictionary& dict, const wordList& valid);
+
+//- As above, valid being the union of two lists (a model's own keywords and
+//  those of its family, e.g. a function object's standard controls)
+void checkKeywords
+(
+    const dictionary& dict,
+    const wordList& valid,
+    const wordList& common
+);
+
+//- The sub-dictionary key of dict, nullptr when there is no such entry;
+//  an entry key that is not a dictionary ("operators 5;") is a FatalIOError
+//  rather than being ignored
+const dictionary* findSubDict(const dictionary& dict, const word& key);
+
+//- checkKeywords of a solidBodyMotionFunction's coefficients: those of
+//  parent's sub-dictionary coeffsName (<type>Coeffs) when there is one, else
+//  parent's own entries (the dictionary with the solidBodyMotionFunction
+//  entry), where dynamicFvMesh, motionSolver, ..., <name>Coeffs are allowed
+//  too
+void checkMotionKeywords
+(
+    const dictionary& parent,
+    const word& coeffsName,
+    const wordList& valid
+);
+
+//- The controls every function object accepts (functionObject,
+//  timeFunctionObject, stateFunctionObject, writeFile, the controls of
+//  functionObjectList), for checkKeywords of a function object's dictionary
+const wordList& functionObjectKeywords();
+
+
 } // End namespace cpm
 } // End namespace Foam
 

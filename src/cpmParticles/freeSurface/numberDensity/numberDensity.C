@@ -80,6 +80,7 @@ Foam::cpm::freeSurfaceModels::numberDensity::numberDensity
     listRadius_(0),
     n0_(0)
 {
+    checkKeywords(coeffs_, {"beta"}, {"type", "minNeighbourFraction"});
     if (!(beta_ > 0 && beta_ <= 1))
     {
         FatalIOErrorInFunction(coeffs_)

@@ -123,6 +123,12 @@ Foam::cpm::freeSurfaceModels::spoke::spoke
     dirs_(),
     work_()
 {
+    checkKeywords
+    (
+        coeffs_,
+        {"radius", "alpha", "beta", "minNeighbours", "wallCover"},
+        {"type", "minNeighbourFraction"}
+    );
     if (!(radius_ > 0))
     {
         FatalIOErrorInFunction(coeffs_)

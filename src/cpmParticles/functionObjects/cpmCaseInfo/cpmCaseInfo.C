@@ -51,6 +51,28 @@ Foam::septernion Foam::cpm::cpmCaseInfo::tankPose() const
 }
 
 
+bool Foam::cpm::cpmCaseInfo::inTank(const point& p) const
+{
+    const tankShape& t = tank();
+    if (t.inside(p))
+    {
+        return true;
+    }
+    const scalar h = 0.5*L0();
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (space().twoD() && d == space().normal) continue;
+        vector e(Zero);
+        e[d] = h;
+        if (t.inside(p + e) || t.inside(p - e))
+        {
+            return true;
+        }
+    }
+    return false;
+}
+
+
 const Foam::cpm::cpmCloudFields* Foam::cpm::cpmCaseInfo::cloud() const
 {
     return time().findObject<cpmCloudFields>(cloudName_ + "Fields");

@@ -133,6 +133,11 @@ public:
         //- Tank frame to global at the current time
         septernion tankPose() const;
 
+        //- Whether the tank-frame point p lies in the liquid domain or on
+        //  its walls (within L0/2 of it along an axis): sensors and gauges
+        //  outside the tank are input errors, found before the first step
+        bool inTank(const point& p) const;
+
         //- The registered cloud, or nullptr if there is none (yet)
         const cpmCloudFields* cloud() const;
 

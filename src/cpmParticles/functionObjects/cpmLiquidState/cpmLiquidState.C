@@ -138,6 +138,10 @@ bool Foam::functionObjects::cpmLiquidState::read(const dictionary& dict)
 {
     timeFunctionObject::read(dict);
     writeFile::read(dict);
+    cpm::checkKeywords
+    (
+        dict, {"CofG", "cloud"}, cpm::functionObjectKeywords()
+    );
     dict.readIfPresent("CofG", CofG_);
     return true;
 }

@@ -227,6 +227,29 @@ Foam::functionObjects::cpmProbes::cpmProbes
     }
 
     read(dict);
+
+    {
+        const septernion T(info_.tankPose());
+        forAll(locations_, i)
+        {
+            const point pt
+            (
+                fixedToTank_ ? locations_[i]
+              : T.invTransformPoint(locations_[i])
+            );
+            if (!info_.inTank(pt))
+            {
+                FatalIOErrorInFunction(dict)
+                    << "Entry 'probeLocations': probe "
+                    << (names_.size() ? names_[i] : word(Foam::name(i)))
+                    << " at " << locations_[i] << " lies outside the tank"
+                    << (fixedToTank_ ? " (tank frame)" : " at the start")
+                    << ", whose bounds are " << info_.tank().bounds()
+                    << exit(FatalIOError);
+            }
+        }
+    }
+
     setFaces(dict);
 
     if (Pstream::master())
@@ -252,6 +275,15 @@ Foam::functionObjects::cpmProbes::cpmProbes
 bool Foam::functionObjects::cpmProbes::read(const dictionary& dict)
 {
     timeFunctionObject::read(dict);
+    cpm::checkKeywords
+    (
+        dict,
+        {
+            "probeLocations", "names", "fixedToTank", "diameter",
+            "diameters", "cloud"
+        },
+        cpm::functionObjectKeywords()
+    );
 
     names_.clear();
     dict.readIfPresent("names", names_);

@@ -346,6 +346,39 @@ Foam::functionObjects::cpmWaveGauges::cpmWaveGauges
 
     read(dict);
 
+    // A gauge line that never crosses the liquid domain measures nothing
+    {
+        const septernion T(info_.tankPose());
+        forAll(lines_, i)
+        {
+            bool crosses = false;
+            const label nSample = 200;
+            for (label k = 0; k <= nSample && !crosses; ++k)
+            {
+                const point p
+                (
+                    lines_[i].first()
+                  + (lines_[i].second() - lines_[i].first())*k/nSample
+                );
+                crosses = info_.inTank
+                (
+                    fixedToTank_ ? p : T.invTransformPoint(p)
+                );
+            }
+            if (!crosses)
+            {
+                FatalIOErrorInFunction(dict)
+                    << "Entry 'gauges': gauge "
+                    << (names_.size() ? names_[i] : word(Foam::name(i)))
+                    << " from " << lines_[i].first() << " to "
+                    << lines_[i].second() << " lies outside the tank"
+                    << (fixedToTank_ ? " (tank frame)" : " at the start")
+                    << ", whose bounds are " << info_.tank().bounds()
+                    << exit(FatalIOError);
+            }
+        }
+    }
+
     if (relative_)
     {
         scalar zStill = 0;
@@ -385,6 +418,15 @@ bool Foam::functionObjects::cpmWaveGauges::read(const dictionary& dict)
 {
     timeFunctionObject::read(dict);
     writeFile::read(dict);
+    cpm::checkKeywords
+    (
+        dict,
+        {
+            "gauges", "names", "fixedToTank", "relative", "stillLevel",
+            "method", "cloud"
+        },
+        cpm::functionObjectKeywords()
+    );
 
     names_.clear();
     dict.readIfPresent("names", names_);

@@ -36,6 +36,7 @@ Foam::cpm::tankShapes::boxTank::boxTank
     tankShape(dict, space),
     box_(dict.get<point>("min"), dict.get<point>("max"))
 {
+    checkKeywords(dict, {"type", "min", "max"});
     for (direction d = 0; d < 3; ++d)
     {
         if (space_.twoD() && d == space_.normal)

@@ -59,6 +59,16 @@ Foam::cpm::fluidRegion::fluidRegion
     tol_(1e-9*mag(tankBounds.span()))
 {
     type_ = readChoice(regionTypeNames, dict, "type");
+    checkKeywords
+    (
+        dict,
+        type_ == regionType::box
+      ? wordList({"min", "max"})
+      : type_ == regionType::depth
+      ? wordList({"depth"})
+      : wordList({"fillRatio"}),
+        {"type", "surfaceElevation"}
+    );
 
     if (type_ == regionType::box)
     {
@@ -150,6 +160,10 @@ void Foam::cpm::fluidRegion::readElevation
 )
 {
     elevation_ = readChoice(elevationTypeNames, eDict, "type");
+    checkKeywords
+    (
+        eDict, {"type", "amplitude", "direction", "mode", "wavelength"}
+    );
 
     const vector::components dir
     (

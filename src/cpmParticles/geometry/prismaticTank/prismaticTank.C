@@ -119,6 +119,15 @@ Foam::cpm::tankShapes::prismaticTank::prismaticTank
     upperWidth_(chamferWidth(dict, "upperHeight", "upperAngle", upperHeight_)),
     origin_(dict.getOrDefault<point>("origin", Zero))
 {
+    checkKeywords
+    (
+        dict,
+        {
+            "type", "length", "depth", "breadth", "width", "height",
+            "lowerHeight", "lowerAngle", "upperHeight", "upperAngle",
+            "origin"
+        }
+    );
     if (space_.twoD() && space_.normal == vector::Z)
     {
         FatalIOErrorInFunction(dict)

@@ -152,6 +152,7 @@ Foam::cpm::tankShapes::triSurfaceTank::triSurfaceTank
     volume_(0),
     outside_()
 {
+    checkKeywords(dict, {"type", "file", "scale"});
     if (space_.twoD())
     {
         FatalIOErrorInFunction(dict)

@@ -350,6 +350,25 @@ Foam::cpm::tankMotion::tankMotion(const Time& runTime)
         // Room for the one-sided 6-point stencils inside the range
         h_ = min(h_, 0.1*(tMax_ - tMin_));
         h_ = min(h_, 0.25*minInterval);
+
+        // Fail before the first step, not hours into the run at the end of
+        // the table
+        const scalar t0 = runTime.value();
+        const scalar t1 = runTime.endTime().value();
+        for (const tableRange& r : tables_)
+        {
+            const scalar tol = 1e-10*(r.last - r.first);
+            if (t0 < r.first - tol || t1 > r.last + tol)
+            {
+                FatalIOErrorInFunction(motionDict_)
+                    << "tank motion " << type_ << ": the motion table "
+                    << r.file << " covers t = " << r.first << " to "
+                    << r.last << " s, but the run goes from " << t0
+                    << " to endTime " << t1 << " s (system/controlDict)."
+                    << nl << "    Extend the table or shorten the run."
+                    << exit(FatalIOError);
+            }
+        }
     }
 }
 

@@ -28,9 +28,10 @@ Foam::cpm::densityWeight::densityWeight
 {
     scalar rcByRe = 0.02;
 
-    const dictionary* dPtr = dict.findDict("densityWeight");
+    const dictionary* dPtr = findSubDict(dict, "densityWeight");
     if (dPtr)
     {
+        checkKeywords(*dPtr, {"alphaD", "sigma", "rcByRe"});
         dPtr->readIfPresent("alphaD", alphaD_);
         dPtr->readIfPresent("sigma", sigma_);
         dPtr->readIfPresent("rcByRe", rcByRe);

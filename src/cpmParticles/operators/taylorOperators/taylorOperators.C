@@ -195,9 +195,17 @@ Foam::cpm::taylorOperators::taylorOperators
     count_{0, 0, 0, 0},
     nSurfaceFirst_(0)
 {
-    const dictionary* dPtr = dict.findDict("operators");
+    const dictionary* dPtr = findSubDict(dict, "operators");
     if (dPtr)
     {
+        checkKeywords
+        (
+            *dPtr,
+            {
+                "gradientShift", "freeSurfaceGradient", "minRcond",
+                "minLinearFitNeighbours", "minLaplacianDiagonal"
+            }
+        );
         shift_ = readChoice
         (
             shiftTypeNames, *dPtr, "gradientShift", shiftType::none

@@ -36,6 +36,18 @@ Foam::cpm::cpmLinearSolver::cpmLinearSolver
     maxIter_(dict.getOrDefault<label>("maxIter", 1000)),
     minIter_(dict.getOrDefault<label>("minIter", 0))
 {
+    // The family's entries, not only this solver's: switching the solver
+    // (GMRES to direct) may leave the other's nKrylov or preconditioner;
+    // fallback is read by pressureStep from the same dictionary
+    checkKeywords
+    (
+        dict,
+        {
+            "solver", "tolerance", "relTol", "maxIter", "minIter",
+            "preconditioner", "nKrylov", "method", "fallback"
+        }
+    );
+
     // Written as !(v >= 0) so that a NaN is rejected too
     if (!(tolerance_ >= 0))
     {

@@ -54,6 +54,8 @@ Usage
         maxIter      | maximum number of iterations, >= 0   | no       | 1000
         minIter      | minimum number of iterations, <= maxIter | no   | 0
     \endtable
+    Any other entry than these, the solvers' own (nKrylov, preconditioner,
+    method) and pressureStep's fallback is a FatalIOError listing them.
 
 SourceFiles
     cpmLinearSolver.C
@@ -64,6 +66,7 @@ SourceFiles
 #ifndef cpm_cpmLinearSolver_H
 #define cpm_cpmLinearSolver_H
 
+#include "cpmTypes.H"
 #include "cpmSparseMatrix.H"
 #include "solverPerformance.H"
 #include "dictionary.H"

@@ -112,6 +112,21 @@ Foam::cpm::cpmSettings::cpmSettings(const Time& runTime)
         runTime.controlDict().getOrDefault<scalar>("maxDeltaT", GREAT)
     )
 {
+    // The top levels; each model checks its own sub-dictionary
+    checkKeywords
+    (
+        cpmDict_,
+        {
+            "dimensions", "planeNormal", "spacing", "influenceRadius",
+            "wallLayers", "speedLimit", "freeSurface", "operators",
+            "densityWeight", "collision", "shifting", "pressureSource",
+            "densityRelaxation", "wallPressureExtrapolation",
+            "clampNegativePressure"
+        }
+    );
+    checkKeywords(tankDict_, {"tank", "fluid"});
+    checkKeywords(transportDict_, {"rho", "nu", "transportModel"});
+
     space_.read(cpmDict_);
     space_.L0 = cpmDict_.get<scalar>("spacing");
     if (!(space_.L0 > 0))

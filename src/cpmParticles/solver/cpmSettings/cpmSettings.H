@@ -32,6 +32,10 @@ Usage
         system/controlDict            | adjustTimeStep, maxCo (> 0),
                                         maxDeltaT
     \endtable
+    An entry of these files that is none of the project's (at the top
+    level: those above and the sub-dictionaries and switches of the models,
+    see their headers) is a FatalIOError listing the valid ones; the models
+    check their own sub-dictionaries the same way.
 
 SourceFiles
     cpmSettings.C

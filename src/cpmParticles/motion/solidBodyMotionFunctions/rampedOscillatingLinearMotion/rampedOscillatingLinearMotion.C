@@ -7,6 +7,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "rampedOscillatingLinearMotion.H"
+#include "cpmTypes.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -104,6 +105,11 @@ bool Foam::solidBodyMotionFunctions::rampedOscillatingLinearMotion::read
     solidBodyMotionFunction::read(SBMFCoeffs);
 
     const dictionary& d = SBMFCoeffs_;
+    cpm::checkMotionKeywords
+    (
+        SBMFCoeffs, type() + "Coeffs",
+        {"amplitude", "rampTime", "omega", "phase", "direction"}
+    );
 
     amplitude_ = d.get<scalar>("amplitude");
     rampTime_ = d.get<scalar>("rampTime");

@@ -132,6 +132,15 @@ bool Foam::solidBodyMotionFunctions::rampedOscillatingRotatingMotion::read
     solidBodyMotionFunction::read(SBMFCoeffs);
 
     const dictionary& d = SBMFCoeffs_;
+    cpm::checkMotionKeywords
+    (
+        SBMFCoeffs, type() + "Coeffs",
+        {
+            "origin", "rollAmplitude", "pitchAmplitude", "rollOmega",
+            "pitchOmega", "rollPhase", "pitchPhase", "rampTime",
+            "rotationOrder"
+        }
+    );
 
     origin_ = d.get<vector>("origin");
     rollAmplitude_ = degToRad(d.get<scalar>("rollAmplitude"));

@@ -334,6 +334,14 @@ bool Foam::solidBodyMotionFunctions::tabulatedMotionFile::read
     solidBodyMotionFunction::read(SBMFCoeffs);
 
     const dictionary& d = SBMFCoeffs_;
+    cpm::checkMotionKeywords
+    (
+        SBMFCoeffs, type() + "Coeffs",
+        {
+            "file", "CofG", "angleUnits", "lengthScale", "lengthUnits",
+            "rotationOrder", "interpolation"
+        }
+    );
 
     file_ = d.get<fileName>("file").expand();
     CofG_ = d.get<vector>("CofG");

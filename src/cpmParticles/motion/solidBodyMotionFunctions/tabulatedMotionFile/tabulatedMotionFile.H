@@ -40,7 +40,9 @@ Description
         are already fine in time only.
 
     Outside the table's time range (beyond a round-off tolerance of 1e-10
-    of the range) a FatalError names the file and the range.
+    of the range) a FatalError names the file and the range; cpmSloshFoam
+    checks before its first step that the table covers startTime to
+    endTime (as it does for tabulated6DoFMotion tables).
 
     Part of OpenFOAM's own solidBodyMotionFunction table (libcpmParticles),
     so interFoam can use it with libs ("libcpmParticles.so").

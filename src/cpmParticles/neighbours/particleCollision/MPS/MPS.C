@@ -36,6 +36,7 @@ Foam::cpm::collisionModels::MPS::MPS
     distance_(0),
     restitution_(dict.getOrDefault<scalar>("restitution", 0.2))
 {
+    checkKeywords(dict, {"type", "distance", "restitution"});
     const scalar d = dict.getOrDefault<scalar>("distance", 0.5);
 
     if (d <= 0 || d >= 1)

@@ -33,7 +33,10 @@ Foam::cpm::collisionModels::noCollision::noCollision
 )
 :
     particleCollision(space, dict)
-{}
+{
+    // No check of the keywords: switching the model off with 'type none'
+    // may leave the other model's coefficients in place
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //

@@ -37,6 +37,10 @@ Foam::cpm::shiftingModels::Xu::Xu
     surface_(dict.getOrDefault<bool>("freeSurface", true)),
     maxShift_(dict.getOrDefault<scalar>("maxShift", 0.1))
 {
+    checkKeywords
+    (
+        dict, {"type", "coefficient", "freeSurface", "maxShift"}
+    );
     if (!(maxShift_ > 0 && maxShift_ <= 0.5))
     {
         FatalIOErrorInFunction(dict)
