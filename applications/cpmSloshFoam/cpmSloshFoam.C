@@ -26,6 +26,12 @@ Description
     status 1. At each write time the log gives the wall time spent and an
     estimate of the wall time left (at the mean rate of the run so far).
 
+    The run's Time is a cpm::cpmTime: every write of a time folder ends with
+    <time>/uniform/cpmWriteComplete, startFrom latestTime skips a folder
+    without it (a run killed while writing), and values made invalid in
+    system/controlDict during the run (runTimeModifiable) are rejected with
+    a warning, the run keeping its last valid settings.
+
 \*---------------------------------------------------------------------------*/
 
 #include "argList.H"
@@ -34,6 +40,7 @@ Description
 
 using namespace Foam;
 #include "cpmSolver.H"
+#include "cpmTime.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -46,7 +53,10 @@ int main(int argc, char *argv[])
     argList::noParallel();
 
     #include "setRootCase.H"
-    #include "createTime.H"
+
+    // createTime.H, with the restart and run-time checks of cpmTime
+    Info<< "Create time\n" << endl;
+    cpm::cpmTime runTime(Time::controlDictName, args);
 
     cpm::cpmSolver cpm(runTime);
 

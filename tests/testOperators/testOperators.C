@@ -344,6 +344,70 @@ static void sprayTest(const spaceInfo& sp, const word& tag)
     }
 }
 
+// gradientShift minNeighbourEverywhere is the paper's Eq. (9), kept to
+// compare with the paper: on a hydrostatic field (linear, so every fit is
+// exact) it is exact where the stencil is symmetric (sum_j a_ij = 0) and
+// adds (p_i - min p_j) sum_j a_ij where it is one-sided, next to the free
+// surface: why the default is none
+static void gradientShiftTest()
+{
+    spaceInfo s; s.nDims = 3;
+    const scalar L0 = 0.01, re = 2.1*L0, rhoG = 9810;
+    s.L0 = L0;
+    const particleSet ps = makeSet(s, 10, L0, 0, re, 1);
+    cellLinkedList cll(s);
+    neighbourList nbr;
+    cll.build(ps.x, re, nbr);
+    scalar zTop = -GREAT;
+    for (const vector& p : ps.x) zTop = max(zTop, p.z());
+    scalarField p(ps.x.size());
+    forAll(p, i) p[i] = rhoG*(zTop - ps.x[i].z());
+    const vector exact(0, 0, -rhoG);
+
+    for (const word shift : {"none", "minNeighbourEverywhere"})
+    {
+        dictionary d; dictionary od;
+        od.add("gradientShift", shift);
+        d.add("operators", od);
+        taylorOperators ops(s, re, d);
+        ops.update(ps.x, ps.kind, nbr);
+
+        scalar errInt = 0, errTop = 0;
+        forAll(p, i)
+        {
+            const scalar e = mag(ops.grad(i, nbr, p) - exact)/rhoG;
+            if (ps.interior[i]) errInt = max(errInt, e);
+            // one spacing below the top (the surface layer's p_i is its
+            // minimum: no shift there), away from the side faces
+            const point& x = ps.x[i];
+            if
+            (
+                mag(x.z() - (zTop - L0)) < 1e-9 && x.x() > 3*L0
+             && x.x() < 6*L0 && x.y() > 3*L0 && x.y() < 6*L0
+            )
+            {
+                errTop = max(errTop, e);
+            }
+        }
+        if (shift == "none")
+        {
+            check(errInt < 1e-9 && errTop < 1e-9,
+                "gradientShift none: hydrostatic gradient exact in the interior"
+                " and one spacing below the surface",
+                fmt("max error %.1e / %.1e rho g", errInt, errTop));
+        }
+        else
+        {
+            check(errInt < 1e-9 && errTop > 0.01,
+                "gradientShift minNeighbourEverywhere (the paper's Eq. 9): exact"
+                " in the interior, a spurious force one spacing below the"
+                " surface (one-sided stencil)",
+                fmt("max error %.1e / %.3f rho g", errInt, errTop));
+        }
+    }
+}
+
+
 int main(int argc, char* argv[])
 {
     spaceInfo s3; s3.nDims = 3;
@@ -357,6 +421,7 @@ int main(int argc, char* argv[])
     densityTest(s2, "2D");
     sprayTest(s3, "3D");
     sprayTest(s2, "2D");
+    gradientShiftTest();
 
     return summary("testOperators");
 }

@@ -201,19 +201,18 @@ static void selectionTest(const spaceInfo& sp)
     {
         autoPtr<particleShifting> s(particleShifting::New(sp, makeDict("")));
         const auto* m = dynamic_cast<const shiftingModels::Xu*>(s.get());
-        check(s->type() == "Xu" && s->active() && m && m->coefficient() == 0.04
-            && m->shiftFreeSurface(),
-            "shifting without sub-dictionary: Xu, coefficient 0.04, freeSurface yes",
+        check(s->type() == "Xu" && s->active() && m && m->coefficient() == 0.04,
+            "shifting without sub-dictionary: Xu, coefficient 0.04",
             info(*s).substr(0, info(*s).size() - 1));
     }
     {
         autoPtr<particleShifting> s
         (
-            particleShifting::New(sp, makeDict("shifting { coefficient 0.1; freeSurface no; }"))
+            particleShifting::New(sp, makeDict("shifting { coefficient 0.1; maxShift 0.2; }"))
         );
         const auto* m = dynamic_cast<const shiftingModels::Xu*>(s.get());
-        check(s->type() == "Xu" && m && m->coefficient() == 0.1 && !m->shiftFreeSurface()
-            && info(*s) == "shifting: Xu (Xu et al. 2009, coefficient 0.1, at most 0.1 L0 per step)\n",
+        check(s->type() == "Xu" && m && m->coefficient() == 0.1
+            && info(*s) == "shifting: Xu (Xu et al. 2009, coefficient 0.1, at most 0.2 L0 per step, free-surface particles along the surface)\n",
             "shifting without type: Xu with the coefficients given",
             info(*s).substr(0, info(*s).size() - 1));
     }
@@ -223,7 +222,7 @@ static void selectionTest(const spaceInfo& sp)
             particleShifting::New(sp, makeDict("shifting { type Xu; coefficient 0.02; }"))
         );
         const auto* m = dynamic_cast<const shiftingModels::Xu*>(s.get());
-        check(s->type() == "Xu" && m && m->coefficient() == 0.02 && m->shiftFreeSurface()
+        check(s->type() == "Xu" && m && m->coefficient() == 0.02
             && info(*s)
             == "shifting: Xu (Xu et al. 2009, coefficient 0.02, at most 0.1 L0 per step, free-surface particles along the surface)\n",
             "shifting { type Xu; coefficient 0.02; } selects Xu",
@@ -473,17 +472,23 @@ static void shiftingHandTest(const spaceInfo& sp, const word& tag)
             fmt("shift (%.6e, %.6e) m, expected (%.6e, ...), error ",
                 x[0] & a, x[0] & b, expSurf & a) + fmt("%.1e m", err));
 
+        // The former 'freeSurface no' (surface particles left alone) is gone
         if (selfFree)
         {
-            vectorField y(x0);
-            autoPtr<particleShifting> s2
-            (
-                particleShifting::New(sp, makeDict("shifting { freeSurface no; }"))
-            );
-            const scalar m = s2->apply(y, kind, isFree, nbr, nFluid, Umax, dt);
-            check(m == 0 && nDifferent(y, x0) == 0,
-                tag + ": Xu with freeSurface no leaves free-surface particles alone",
-                fmt("largest shift %.1e m", m));
+            bool rejected = false;
+            const bool wasThrowing = FatalIOError.throwExceptions();
+            try
+            {
+                particleShifting::New(sp, makeDict("shifting { freeSurface no; }"));
+            }
+            catch (const Foam::IOerror&)
+            {
+                rejected = true;
+            }
+            FatalIOError.throwExceptions(wasThrowing);
+            check(rejected,
+                tag + ": Xu: the removed entry freeSurface is an unknown keyword",
+                rejected ? "FatalIOError" : "accepted");
         }
     }
 

@@ -15,7 +15,13 @@ Description
     source lap p_exact is solved by GMRES + ILU0; the error must fall as L0
     falls (3D and 2D). Also: the hydrostatic field is reproduced exactly
     by the wall rows (generalised wall pressure) in a box of fluid
-    over a wall.
+    over a wall. And the two pressure sources on a compressed lattice:
+    pressureSource density is the paper's Eq. (3), b = rho* dt^-2 (rho0 -
+    rho*)/rho0, exactly; the incremental source with densityRelaxation 1
+    equals it to first order in the compression; for an error the step
+    did not make (rho* = rho^n != rho0) the default asks densityRelaxation
+    (0.1) of what Eq. (3) asks, which Eq. (3) asks again every step (the
+    ringing at impacts, docs/impacts.md).
 
 \*---------------------------------------------------------------------------*/
 
@@ -25,6 +31,8 @@ Description
 #include "Random.H"
 #include "IOstreams.H"
 #include "cpmTestHarness.H"
+#include "pressureSource.H"
+#include "IStringStream.H"
 
 using namespace Foam;
 using namespace Foam::cpm;
@@ -248,6 +256,86 @@ static void shutInTest(const direction ax)
     );
 }
 
+static void sourcesTest()
+{
+    spaceInfo s; s.nDims = 3; s.L0 = 0.01;
+    const scalar re = 2.1*s.L0, rho0 = 1000, dt = 1e-3;
+    const label m = 9;
+    vectorField x0(m*m*m);
+    label k = 0;
+    for (label i = 0; i < m; ++i)
+    for (label j = 0; j < m; ++j)
+    for (label l = 0; l < m; ++l)
+    {
+        x0[k++] = s.L0*point(i, j, l);
+    }
+    const label centre = (m*m*m)/2;
+    const point c(x0[centre]);
+    auto scaled = [&](const scalar f)
+    {
+        vectorField y(x0);
+        for (point& p : y) p = c + f*(p - c);
+        return y;
+    };
+
+    // The lattice mass that makes the undisturbed interior rho0
+    const dictionary empty;
+    densityWeight w(re, 3, empty);
+    cellLinkedList cll(s);
+    neighbourList nbr;
+    cll.build(x0, re, nbr);
+    scalarField rho;
+    w.density(x0, nbr, 1, rho);
+    const scalar mass = rho0/rho[centre];
+
+    // x^n compressed by 1 %, x* by 0.5 % more (neighbours of x*)
+    const vectorField xN(scaled(0.99)), xStar(scaled(0.99*0.995));
+    cll.build(xStar, re, nbr);
+    scalarField rhoStar;
+    w.density(xStar, nbr, mass, rhoStar);
+
+    auto source = [&](const std::string& text, const vectorField& xOld)
+    {
+        IStringStream is(text);
+        const dictionary d(is);
+        autoPtr<pressureSource> src(pressureSource::New(d));
+        src->storeOldDensity(xOld, nbr, w, mass);
+        scalarField b;
+        src->source(rhoStar, rho0, dt, b);
+        return b;
+    };
+    const scalarField bEq3(source("pressureSource density;", xN));
+    const scalarField bInc1
+    (
+        source("pressureSource incremental; densityRelaxation 1;", xN)
+    );
+    const scalarField bPersist
+    (
+        source("pressureSource incremental;", xStar)
+    );
+
+    scalar dEq3 = 0, dInc = 0, dRatio = 0;
+    const scalar rs = rhoStar[centre];
+    const scalar eq3 = rs/(dt*dt)*(rho0 - rs)/rho0;
+    dEq3 = mag(bEq3[centre] - eq3)/mag(eq3);
+    dInc = mag(bInc1[centre] - bEq3[centre])/mag(bEq3[centre]);
+    dRatio = mag(bPersist[centre]/bEq3[centre] - 0.1);
+    const scalar compression = (rs - rho0)/rho0;
+    check(dEq3 < 1e-14,
+        "pressureSource density is Eq. (3), rho*/dt^2 (rho0 - rho*)/rho0",
+        fmt("relative difference %.1e at the centre, rho*/rho0 - 1 = ", dEq3)
+      + fmt("%.4f", compression));
+    check(dInc < 2*mag(compression),
+        "pressureSource incremental, densityRelaxation 1, = Eq. (3) to first"
+        " order in the compression",
+        fmt("relative difference %.4f (compression %.4f)", dInc, compression));
+    check(dRatio < 1e-12 && bEq3[centre] < 0,
+        "an error the step did not make (rho* = rho^n): the default source"
+        " asks densityRelaxation 0.1 of Eq. (3)'s",
+        fmt("ratio %.12f", bPersist[centre]/bEq3[centre]));
+}
+
+
 int main(int argc, char* argv[])
 {
     spaceInfo s3; s3.nDims = 3;
@@ -257,5 +345,6 @@ int main(int argc, char* argv[])
     hydrostaticWallTest();
     shutInTest(2);
     shutInTest(0);
+    sourcesTest();
     return summary("testPressureEquation");
 }

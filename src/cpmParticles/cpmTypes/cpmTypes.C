@@ -67,12 +67,14 @@ void Foam::cpm::spaceInfo::read(const dictionary& dict)
             << ": expected 2 or 3" << exit(FatalIOError);
     }
 
+    // Checked in 3D too, where it is not used: a wrong value is a mistake
+    const direction n
+    (
+        readChoice(planeNormalNames, dict, "planeNormal", vector::Y)
+    );
     if (nDims == 2)
     {
-        normal = direction
-        (
-            readChoice(planeNormalNames, dict, "planeNormal", vector::Y)
-        );
+        normal = n;
 
         // The two other components, in increasing order
         c0 = (normal == 0 ? 1 : 0);
@@ -138,6 +140,59 @@ void Foam::cpm::checkKeywords
         }
         FatalIOError<< exit(FatalIOError);
     }
+}
+
+
+void Foam::cpm::checkCoordinates
+(
+    const dictionary& dict,
+    const word& key,
+    const vector& v
+)
+{
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (!(std::abs(v[d]) <= maxTankCoordinate))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry '" << key << "' is " << v << ": expected finite"
+                << " coordinates within +-" << maxTankCoordinate << " m"
+                << exit(FatalIOError);
+        }
+    }
+}
+
+
+void Foam::cpm::checkLength
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar v
+)
+{
+    if (!(v > 0 && v <= maxTankCoordinate))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' is " << v << ": expected a size > 0"
+            << " and <= " << maxTankCoordinate << " m" << exit(FatalIOError);
+    }
+}
+
+
+const Foam::dictionary& Foam::cpm::getSubDict
+(
+    const dictionary& dict,
+    const word& key
+)
+{
+    const dictionary* dPtr = findSubDict(dict, key);
+    if (!dPtr)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Sub-dictionary '" << key << "' is missing: expected "
+            << key << " { ... } in " << dict.name() << exit(FatalIOError);
+    }
+    return *dPtr;
 }
 
 

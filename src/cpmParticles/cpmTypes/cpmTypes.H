@@ -166,6 +166,23 @@ void checkKeywords
     const wordList& common
 );
 
+//- Largest coordinate or size [m] a tank input may have: far beyond any
+//  tank, and small enough that products of lengths stay finite (an input
+//  of 1e300 would otherwise overflow to inf and trap)
+constexpr scalar maxTankCoordinate = 1e6;
+
+//- FatalIOError naming entry key unless every component of v is finite and
+//  within +-maxTankCoordinate
+void checkCoordinates(const dictionary& dict, const word& key, const vector& v);
+
+//- As above for a size or length [m] that must be > 0
+void checkLength(const dictionary& dict, const word& key, const scalar v);
+
+//- The sub-dictionary key of dict (which must exist); an entry that is not
+//  a dictionary or is missing is a FatalIOError (dictionary::subDict of a
+//  primitive entry aborts)
+const dictionary& getSubDict(const dictionary& dict, const word& key);
+
 //- The sub-dictionary key of dict, nullptr when there is no such entry;
 //  an entry key that is not a dictionary ("operators 5;") is a FatalIOError
 //  rather than being ignored

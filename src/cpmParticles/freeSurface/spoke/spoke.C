@@ -118,7 +118,6 @@ Foam::cpm::freeSurfaceModels::spoke::spoke
     radius_(coeffs_.getOrDefault<scalar>("radius", 1.3)),
     alpha_(coeffs_.getOrDefault<scalar>("alpha", 22.5)),
     beta_(coeffs_.getOrDefault<scalar>("beta", 22.5)),
-    minNeighbours_(coeffs_.getOrDefault<label>("minNeighbours", 0)),
     wallSpheres_(false),
     dirs_(),
     work_()
@@ -126,14 +125,14 @@ Foam::cpm::freeSurfaceModels::spoke::spoke
     checkKeywords
     (
         coeffs_,
-        {"radius", "alpha", "beta", "minNeighbours", "wallCover"},
+        {"radius", "alpha", "beta", "wallCover"},
         {"type", "minNeighbourFraction"}
     );
-    if (!(radius_ > 0))
+    if (!(radius_ > 0 && radius_ <= 4))
     {
         FatalIOErrorInFunction(coeffs_)
             << "Entry 'radius' is " << radius_
-            << ": expected > 0 (sphere radius in units of L0)"
+            << ": expected 0 < radius <= 4 (sphere radius in units of L0)"
             << exit(FatalIOError);
     }
     if (!(alpha_ > 0 && alpha_ <= 90))
@@ -149,12 +148,6 @@ Foam::cpm::freeSurfaceModels::spoke::spoke
             << "Entry 'beta' is " << beta_
             << ": expected 0 < beta <= 90 (degrees)"
             << exit(FatalIOError);
-    }
-    if (minNeighbours_ < 0)
-    {
-        FatalIOErrorInFunction(coeffs_)
-            << "Entry 'minNeighbours' is " << minNeighbours_
-            << ": expected >= 0" << exit(FatalIOError);
     }
     if (!(space_.L0 > 0))
     {
@@ -242,11 +235,6 @@ void Foam::cpm::freeSurfaceModels::spoke::detect
                 isFree[i] = false;
                 continue;
             }
-            if (nbr.count(i) < minNeighbours_)
-            {
-                isFree[i] = true;
-                continue;
-            }
 
             // Candidate coverers: p = x_i + R d lies inside the sphere of j
             // iff |R d - r|^2 < R^2, i.e. d & r > |r|^2/(2R) with
@@ -329,10 +317,6 @@ void Foam::cpm::freeSurfaceModels::spoke::writeInfo(Ostream& os) const
             << " deg, beta = " << beta_ << " deg, ";
     }
     os  << nPoints() << " points";
-    if (minNeighbours_ > 0)
-    {
-        os  << ", minNeighbours = " << minNeighbours_;
-    }
     os  << (wallSpheres_ ? ", walls cover by particle spheres"
                          : ", walls cover the points behind their faces")
         << ")" << endl;

@@ -54,7 +54,6 @@ Usage
         radius          1.3;    // R / L0
         alpha           22.5;   // deg, interval of the circles of longitude
         beta            22.5;   // deg, interval of the points on a circle
-        minNeighbours   0;
         wallCover       solid;  // or spheres (the paper's)
     }
     \endverbatim
@@ -65,7 +64,6 @@ Usage
         radius        | R in units of L0, > 0                     | no    | 1.3
         alpha         | longitude interval [deg], 0 < alpha <= 90 | no    | 22.5
         beta          | point interval [deg], 0 < beta <= 90      | no    | 22.5
-        minNeighbours | fluid particles with fewer neighbours (in the list) are free surface | no | 0
         wallCover     | solid: walls cover the points behind their faces; spheres: wall particles' spheres | no | solid
     \endtable
 
@@ -115,8 +113,6 @@ private:
         //- Requested intervals [deg]
         scalar alpha_;
         scalar beta_;
-
-        label minNeighbours_;
 
         //- Wall particles cover with their spheres (the paper) instead of
         //  the walls covering the points behind their faces

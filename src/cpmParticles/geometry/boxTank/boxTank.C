@@ -37,6 +37,8 @@ Foam::cpm::tankShapes::boxTank::boxTank
     box_(dict.get<point>("min"), dict.get<point>("max"))
 {
     checkKeywords(dict, {"type", "min", "max"});
+    checkCoordinates(dict, "min", box_.min());
+    checkCoordinates(dict, "max", box_.max());
     for (direction d = 0; d < 3; ++d)
     {
         if (space_.twoD() && d == space_.normal)

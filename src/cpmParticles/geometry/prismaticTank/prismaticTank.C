@@ -55,12 +55,7 @@ scalar readSize(const dictionary& dict, const word& key, const word& alias)
 
     const word name(hasKey ? key : alias);
     const scalar v = dict.get<scalar>(name);
-    if (!(v > 0))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry '" << name << "' is " << v << ": expected a size > 0 [m]"
-            << exit(FatalIOError);
-    }
+    Foam::cpm::checkLength(dict, name, v);
     return v;
 }
 
@@ -75,7 +70,7 @@ scalar chamferWidth
 )
 {
     h = dict.get<scalar>(heightKey);
-    if (!(h >= 0))
+    if (!(h >= 0 && h <= Foam::cpm::maxTankCoordinate))
     {
         FatalIOErrorInFunction(dict)
             << "Entry '" << heightKey << "' is " << h
@@ -128,6 +123,7 @@ Foam::cpm::tankShapes::prismaticTank::prismaticTank
             "origin"
         }
     );
+    checkCoordinates(dict, "origin", origin_);
     if (space_.twoD() && space_.normal == vector::Z)
     {
         FatalIOErrorInFunction(dict)

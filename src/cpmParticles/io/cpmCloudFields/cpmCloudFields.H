@@ -48,10 +48,25 @@ Usage
         runTime.write();
     \endverbatim
 
-    Reading: positions, U, p, rho and kind must exist (MUST_READ, or when
-    positions exists with READ_IF_PRESENT); a missing freeSurface file is
+    Reading: positions, U, p, rho and kind must exist (MUST_READ, or
+    READ_IF_PRESENT when any of them exists); a missing freeSurface file is
     taken as all zeros, a missing a file as unknown (accelerationRead()
     false; the solver then starts from the tank's rigid-body motion).
+
+    Every file read is checked, and any problem stops with a FatalIOError
+    naming the file (full path) and what is wrong, with a normal exit
+    status (OpenFOAM's parser errors, some of which abort(), are caught and
+    re-issued):
+      - a required file missing; no FoamFile header (empty or truncated
+        file); a header class other than the field's;
+      - a list that does not parse (garbage, truncated in the middle), a
+        list count larger than the file, content after the list;
+      - a list whose length is not that of positions ("U has 812 values,
+        positions 1400");
+      - a non-finite value (nan, inf; binary files) in positions, U, p, rho
+        or a;
+      - a kind value that is not a particleKind (0 fluid, 1 wall).
+    freeSurface values are not checked: the solver recomputes them.
 
 SourceFiles
     cpmCloudFields.C
@@ -66,6 +81,9 @@ SourceFiles
 #include "labelField.H"
 #include "scalarField.H"
 #include "Time.H"
+#include "HashSet.H"
+
+#include <functional>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -109,25 +127,49 @@ private:
         //- Whether a was read from a file
         bool aRead_;
 
+        //- Names of the files read
+        wordHashSet fieldRead_;
+
 
     // Private Member Functions
 
-        //- IOobject of one field file
+        //- IOobject of one field file (not read by the field itself)
         static IOobject fieldIO
         (
             const Time& runTime,
             const word& cloudName,
-            const word& fieldName,
-            IOobject::readOption r
+            const word& fieldName
         );
 
-        //- Whether to read, from the read option and the positions file
+        //- Whether to read, from the read option and the field files
         static bool readRequired
         (
             const Time& runTime,
             const word& cloudName,
             IOobject::readOption r
         );
+
+        //- Read the list of the file of io with readList, after checking
+        //  that the file exists and its header; FatalIOError naming the
+        //  file on any problem
+        void readFile
+        (
+            const regIOobject& io,
+            const char* expectedClass,
+            const std::function<bool(const word&)>& classOk,
+            const std::function<void(Istream&)>& readList
+        ) const;
+
+        //- Read one field file (if not required: only if it exists)
+        template<class Type>
+        void readField(IOField<Type>& fld, const bool required);
+
+        //- Read all files, then checkRead()
+        void readFiles();
+
+        //- FatalIOError naming the file on a length that is not that of
+        //  positions, a non-finite value or a kind that is not one
+        void checkRead() const;
 
 
 public:
@@ -156,7 +198,7 @@ public:
     // Member Functions
 
         //- Whether <runTime.timeName()>/lagrangian/<cloudName>/positions
-        //  exists
+        //  exists (whatever its content)
         static bool found
         (
             const Time& runTime,

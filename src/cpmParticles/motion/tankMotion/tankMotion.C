@@ -14,6 +14,50 @@ License
 #include "Vector2D.H"
 #include "DynamicList.H"
 #include <cmath>
+#include <fenv.h>
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+// Floating-point traps off in a scope: a motion function given absurd
+// coefficients (rampTime 0, Tp 0, an amplitude of 1e300) gives inf or NaN,
+// which the start-up check reports as an input error instead of dying on
+// OpenFOAM's SIGFPE trap inside the function
+class fpeTrapsOff
+{
+    int traps_;
+
+public:
+
+    fpeTrapsOff()
+    :
+        traps_(fegetexcept())
+    {
+        fedisableexcept(FE_ALL_EXCEPT);
+    }
+
+    ~fpeTrapsOff()
+    {
+        feclearexcept(FE_ALL_EXCEPT);
+        if (traps_ > 0)
+        {
+            feenableexcept(traps_);
+        }
+    }
+};
+
+
+bool finiteVector(const Foam::vector& v, const Foam::scalar bound)
+{
+    return
+        std::abs(v.x()) <= bound && std::abs(v.y()) <= bound
+     && std::abs(v.z()) <= bound;
+}
+
+} // End anonymous namespace
+
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -45,6 +89,33 @@ bool Foam::cpm::tankMotion::findMotionDict(const dictionary& meshDict)
     {
         source_ = where + ": dynamicFvMesh staticFvMesh";
         return false;
+    }
+    if
+    (
+        meshType != "dynamicMotionSolverFvMesh"
+     && meshType != "solidBodyMotionFvMesh"
+    )
+    {
+        FatalIOErrorInFunction(meshDict)
+            << "Entry 'dynamicFvMesh' is '" << meshType << "': the tank"
+            << " moves as one rigid body, expected dynamicMotionSolverFvMesh"
+            << " (with motionSolver solidBody), solidBodyMotionFvMesh or"
+            << " staticFvMesh (at rest)" << exit(FatalIOError);
+    }
+    for (const word key : {"motionSolver", "solver"})
+    {
+        if (meshDict.found(key))
+        {
+            const word s(meshDict.get<word>(key));
+            if (s != "solidBody" && s != "multiSolidBodyMotionSolver")
+            {
+                FatalIOErrorInFunction(meshDict)
+                    << "Entry '" << key << "' is '" << s << "': the tank"
+                    << " moves as one rigid body, expected solidBody (or"
+                    << " multiSolidBodyMotionSolver with one zone)"
+                    << exit(FatalIOError);
+            }
+        }
     }
 
     if (meshDict.found(keyword))
@@ -352,7 +423,8 @@ Foam::cpm::tankMotion::tankMotion(const Time& runTime)
         h_ = min(h_, 0.25*minInterval);
 
         // Fail before the first step, not hours into the run at the end of
-        // the table
+        // the table (runTime's endTime may change while running: the
+        // evaluation checks again)
         const scalar t0 = runTime.value();
         const scalar t1 = runTime.endTime().value();
         for (const tableRange& r : tables_)
@@ -368,6 +440,52 @@ Foam::cpm::tankMotion::tankMotion(const Time& runTime)
                     << nl << "    Extend the table or shorten the run."
                     << exit(FatalIOError);
             }
+        }
+    }
+
+    checkFinite(runTime, meshDict);
+}
+
+
+void Foam::cpm::tankMotion::checkFinite
+(
+    const Time& runTime,
+    const dictionary& meshDict
+) const
+{
+    const scalar t0 = runTime.value();
+    const scalar t1 = max(runTime.endTime().value(), t0);
+    const label nSample = 400;
+    const pointField x0(1, Zero);
+    pointField x;
+    vectorField U, A;
+
+    const fpeTrapsOff noTraps;
+    for (label k = 0; k <= nSample; ++k)
+    {
+        const scalar t = t0 + (t1 - t0)*k/nSample;
+        feclearexcept(FE_ALL_EXCEPT);
+        const septernion T(transformation(t));
+        kinematics(t, x0, x, U, A);
+        const quaternion& q = T.r();
+        // An overflow inside the function traps in the run even when the
+        // result is finite (1/inf)
+        const bool ok =
+            !fetestexcept(FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW)
+         && finiteVector(T.t(), maxTankCoordinate)
+         && std::isfinite(q.w()) && finiteVector(q.v(), 2)
+         && finiteVector(x[0], maxTankCoordinate)
+         && finiteVector(U[0], GREAT) && finiteVector(A[0], GREAT);
+        if (!ok)
+        {
+            FatalIOErrorInFunction(meshDict)
+                << "tank motion " << type_ << " (" << source_ << "): at t = "
+                << t << " s the motion is not finite, overflows in its"
+                << " evaluation or moves the tank origin beyond "
+                << maxTankCoordinate << " m (position "
+                << x[0] << ", velocity " << U[0] << ", acceleration "
+                << A[0] << "). Check the coefficients of "
+                << type_ << "." << exit(FatalIOError);
         }
     }
 }

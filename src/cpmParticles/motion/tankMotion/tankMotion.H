@@ -91,6 +91,7 @@ SourceFiles
 #include "septernion.H"
 #include "pointField.H"
 #include "autoPtr.H"
+#include "cpmTypes.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -160,6 +161,11 @@ private:
         //- Find the solidBodyMotionFunction dictionary in dynamicMeshDict;
         //  false: at rest
         bool findMotionDict(const dictionary& meshDict);
+
+        //- Sample the motion over startTime..endTime (traps off): a
+        //  FatalIOError when it is not finite or leaves +-maxTankCoordinate
+        void checkFinite(const Time& runTime, const dictionary& meshDict)
+            const;
 
         //- Time ranges of the tables used by the function dictionary d;
         //  notes an axisRotationMotion

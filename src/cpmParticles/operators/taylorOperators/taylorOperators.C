@@ -14,17 +14,10 @@ License
 const Foam::Enum<Foam::cpm::taylorOperators::shiftType>
 Foam::cpm::taylorOperators::shiftTypeNames
 ({
-    { shiftType::minNeighbour, "minNeighbour" },
     { shiftType::minNeighbourEverywhere, "minNeighbourEverywhere" },
     { shiftType::none, "none" },
 });
 
-const Foam::Enum<Foam::cpm::taylorOperators::surfaceGradientType>
-Foam::cpm::taylorOperators::surfaceGradientTypeNames
-({
-    { surfaceGradientType::firstOrder, "firstOrder" },
-    { surfaceGradientType::full, "full" },
-});
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -191,7 +184,6 @@ Foam::cpm::taylorOperators::taylorOperators
     minLapDiag_(0),
     minLapDiagFactor_(0.1),
     shift_(shiftType::none),
-    surfaceGradient_(surfaceGradientType::firstOrder),
     count_{0, 0, 0, 0},
     nSurfaceFirst_(0)
 {
@@ -202,18 +194,13 @@ Foam::cpm::taylorOperators::taylorOperators
         (
             *dPtr,
             {
-                "gradientShift", "freeSurfaceGradient", "minRcond",
+                "gradientShift", "minRcond",
                 "minLinearFitNeighbours", "minLaplacianDiagonal"
             }
         );
         shift_ = readChoice
         (
             shiftTypeNames, *dPtr, "gradientShift", shiftType::none
-        );
-        surfaceGradient_ = readChoice
-        (
-            surfaceGradientTypeNames, *dPtr, "freeSurfaceGradient",
-            surfaceGradientType::firstOrder
         );
         minRcond_ = dPtr->getOrDefault<scalar>("minRcond", minRcond_);
         minLinearNbr_ = dPtr->getOrDefault<label>
@@ -265,15 +252,8 @@ void Foam::cpm::taylorOperators::update
     gradCoeff_.resize(nbr.nPairs());
     lapCoeff_.resize(nbr.nPairs());
     level_.resize(n);
-    if (shiftMask_.size() != n)
-    {
-        shiftMask_.resize(n);
-        shiftMask_ = char(1);
-    }
 
     const bool threeD = (space_.nDims == 3);
-    const bool surfaceFirst =
-        (surfaceGradient_ == surfaceGradientType::firstOrder);
 
     label c0 = 0, c1 = 0, c2 = 0, c3 = 0, cs = 0;
 
@@ -282,7 +262,7 @@ void Foam::cpm::taylorOperators::update
     {
         level lev = NONE;
         const bool linearOk = (nbr.count(i) >= minLinearNbr_);
-        if (kind[i] == FLUID && surfaceFirst && isFree && (*isFree)[i])
+        if (kind[i] == FLUID && isFree && (*isFree)[i])
         {
             // Dirichlet particles need no Laplacian; a linear fit of their
             // one-sided stencil is the robust gradient (see header)
@@ -343,37 +323,12 @@ void Foam::cpm::taylorOperators::update
 }
 
 
-void Foam::cpm::taylorOperators::setShiftMask
-(
-    const boolList& isFree,
-    const neighbourList& nbr
-)
-{
-    const label n = isFree.size();
-    shiftMask_.resize(n);
-    const bool all = (shift_ == shiftType::minNeighbourEverywhere);
-
-    #pragma omp parallel for schedule(static)
-    for (label i = 0; i < n; ++i)
-    {
-        bool ok = !isFree[i];
-        for (label k = nbr.begin(i); ok && k < nbr.end(i); ++k)
-        {
-            ok = !isFree[nbr[k]];
-        }
-        shiftMask_[i] = all || ok;
-    }
-}
-
-
 void Foam::cpm::taylorOperators::writeInfo(Ostream& os) const
 {
     os  << "operators: Taylor least squares, "
         << (space_.nDims == 3 ? "9x9" : "5x5") << " normal matrix (Cholesky),"
         << " r_e = " << re_/space_.L0 << " L0, gradientShift "
-        << shiftTypeNames[shift_] << ", freeSurfaceGradient "
-        << surfaceGradientTypeNames[surfaceGradient_]
-        << ", minRcond " << minRcond_
+        << shiftTypeNames[shift_] << ", minRcond " << minRcond_
         << ", minLinearFitNeighbours " << minLinearNbr_
         << ", minLaplacianDiagonal " << minLapDiagFactor_ << nl;
 }

@@ -24,10 +24,9 @@ Description
 
     Pressure gradient, Eq. (9): gradientShift none (default) uses
     f_i' = f_i; minNeighbourEverywhere the paper's f_i' = min(f_j, j within
-    r_e, i included); minNeighbour that minimum only at particles off the
-    free surface whose neighbours are all off it too (setShiftMask). The
-    paper's shift is not the default because, where the stencil is
-    one-sided, it adds a force of the order of the hydrostatic gradient.
+    r_e, i included), kept to compare with the paper. The paper's shift is
+    not the default because, where the stencil is one-sided, it adds a
+    force of the order of the hydrostatic gradient.
 
     Fallback: where the normal matrix is singular or ill-conditioned (few or
     coplanar neighbours: splashes, jets, corners) the stencil is reduced
@@ -45,9 +44,9 @@ Description
     whose Laplacian weights nearly cancel makes the pressure matrix close to
     singular.
 
-    Free-surface particles are Dirichlet and need only a gradient; with
-    freeSurfaceGradient firstOrder (default) they get the linear fit only
-    (their one-sided second-order fit lets the surface layer cluster).
+    Free-surface particles are Dirichlet and need only a gradient: they get
+    the linear fit only (their one-sided second-order fit let the surface
+    layer cluster; the former option freeSurfaceGradient full is gone).
     Every linear fit needs minLinearFitNeighbours neighbours (default
     2 nDims, twice its unknowns): with fewer the plane through a few
     pressures amplifies their errors, so such spray particles get no
@@ -61,7 +60,6 @@ Usage
     operators
     {
         gradientShift           none;
-        freeSurfaceGradient     firstOrder;
         minRcond                1e-6;
         minLinearFitNeighbours  6;      // 3D default (2 nDims)
         minLaplacianDiagonal    0.1;
@@ -70,8 +68,7 @@ Usage
 
     \table
         Property               | Description                        | Required | Default
-        gradientShift          | none, minNeighbour or minNeighbourEverywhere | no | none
-        freeSurfaceGradient    | firstOrder or full                 | no       | firstOrder
+        gradientShift          | none or minNeighbourEverywhere (Eq. 9) | no | none
         minRcond               | smallest accepted reciprocal condition estimate, 0 < minRcond < 1 | no | 1e-6
         minLinearFitNeighbours | fewest neighbours of a linear fit, >= nDims | no | 2 nDims
         minLaplacianDiagonal   | smallest accepted sum_j d_ij in units of 2 nDims/L0^2, >= 0 (full lattice: 0.40-0.45) | no | 0.1
@@ -116,13 +113,9 @@ public:
         FULL = 3
     };
 
-    enum class shiftType { minNeighbour, minNeighbourEverywhere, none };
+    enum class shiftType { minNeighbourEverywhere, none };
 
     static const Enum<shiftType> shiftTypeNames;
-
-    enum class surfaceGradientType { firstOrder, full };
-
-    static const Enum<surfaceGradientType> surfaceGradientTypeNames;
 
 
 private:
@@ -147,8 +140,6 @@ private:
 
         shiftType shift_;
 
-        surfaceGradientType surfaceGradient_;
-
         //- Gradient weight of each pair
         DynamicList<vector> gradCoeff_;
 
@@ -163,9 +154,6 @@ private:
 
         //- Free-surface particles given the linear fit on purpose
         label nSurfaceFirst_;
-
-        //- Particles whose gradient uses the shift (see setShiftMask)
-        DynamicList<char> shiftMask_;
 
 
     // Private Member Functions
@@ -204,10 +192,6 @@ public:
             const neighbourList& nbr,
             const boolList* isFree = nullptr
         );
-
-        //- Allow the min-shift only at particles off the free surface whose
-        //  neighbours are all off it too
-        void setShiftMask(const boolList& isFree, const neighbourList& nbr);
 
         level stencil(const label i) const
         {
@@ -288,7 +272,7 @@ inline Foam::vector Foam::cpm::taylorOperators::grad
     const label b = nbr.begin(i), e = nbr.end(i);
 
     scalar fShift = f[i];
-    if (shift_ != shiftType::none && shiftMask_[i])
+    if (shift_ != shiftType::none)
     {
         for (label k = b; k < e; ++k)
         {

@@ -15,10 +15,6 @@ Foam::cpm::pressureStep::pressureStep(const cpmSettings& settings)
     settings_(settings),
     ppe_(settings.space(), settings.cpmDict()),
     source_(pressureSource::New(settings.cpmDict())),
-    clampNegative_
-    (
-        settings.cpmDict().getOrDefault<bool>("clampNegativePressure", false)
-    ),
     solver_(cpmLinearSolver::New("p", settings.pressureSolverDict())),
     fallback_(),
     nFallbackSolves_(0)
@@ -98,15 +94,6 @@ Foam::solverPerformance Foam::cpm::pressureStep::solve
         ++nFallbackSolves_;
     }
 
-    if (clampNegative_)
-    {
-        #pragma omp parallel for schedule(static)
-        for (label i = 0; i < nFluid; ++i)
-        {
-            if (p[i] < 0) p[i] = 0;
-        }
-    }
-
     return perf;
 }
 
@@ -128,12 +115,7 @@ void Foam::cpm::pressureStep::writeInfo(Ostream& os) const
              ? "fluid acceleration along the wall"
              : "wall acceleration (Adami)"
            )
-        << ")";
-    if (clampNegative_)
-    {
-        os  << ", negative pressure cut at zero";
-    }
-    os  << nl;
+        << ")" << nl;
 }
 
 

@@ -22,9 +22,8 @@ Usage
         system/fvSolution      | solvers.p{}           | (required)
         system/fvSolution      | solvers.p.fallback    | direct (none: off)
         constant/cpmProperties | pressureSource        | incremental
-        constant/cpmProperties | densityRelaxation     | 0.05 (incremental)
+        constant/cpmProperties | densityRelaxation     | 0.1 (incremental)
         constant/cpmProperties | wallPressureExtrapolation | fluidAcceleration
-        constant/cpmProperties | clampNegativePressure | no
     \endtable
 
 SourceFiles
@@ -60,9 +59,6 @@ class pressureStep
         pressureEquation ppe_;
 
         autoPtr<pressureSource> source_;
-
-        //- Cut negative fluid pressure at zero after the solve
-        bool clampNegative_;
 
         autoPtr<cpmLinearSolver> solver_;
 

@@ -69,6 +69,45 @@ Foam::label Foam::cpm::cpmSettings::readWallLayers() const
 }
 
 
+void Foam::cpm::cpmSettings::checkTankSize() const
+{
+    const boundBox bb(tank_->bounds());
+    for (const point& p : {bb.min(), bb.max()})
+    {
+        for (direction d = 0; d < 3; ++d)
+        {
+            if (!(std::abs(p[d]) <= maxTankCoordinate))
+            {
+                FatalIOErrorInFunction(tankDict_)
+                    << "Sub-dictionary 'tank': the tank's bounds " << bb
+                    << " are not finite or exceed +-" << maxTankCoordinate
+                    << " m" << exit(FatalIOError);
+            }
+        }
+    }
+
+    // Lattice points of the bounding box, in logarithms so that no product
+    // overflows
+    scalar log10N = 0;
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (space_.twoD() && d == space_.normal) continue;
+        log10N += std::log10(max(bb.span()[d]/space_.L0, scalar(1)));
+    }
+    const scalar maxLog10N = 9;
+    if (log10N > maxLog10N)
+    {
+        FatalIOErrorInFunction(cpmDict_)
+            << "Entry 'spacing' is " << space_.L0 << ": the tank's bounding"
+            << " box " << bb.span() << " m would hold about 10^"
+            << label(log10N) << " particles, more than 10^" << maxLog10N
+            << "; expected a spacing of at least "
+            << space_.L0*std::pow(10.0, (log10N - maxLog10N)/space_.nDims)
+            << " m" << exit(FatalIOError);
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::cpm::cpmSettings::cpmSettings(const Time& runTime)
@@ -121,7 +160,7 @@ Foam::cpm::cpmSettings::cpmSettings(const Time& runTime)
             "wallLayers", "speedLimit", "freeSurface", "operators",
             "densityWeight", "collision", "shifting", "pressureSource",
             "densityRelaxation", "wallPressureExtrapolation",
-            "clampNegativePressure"
+            "correctorLimit"
         }
     );
     checkKeywords(tankDict_, {"tank", "fluid"});
@@ -129,7 +168,7 @@ Foam::cpm::cpmSettings::cpmSettings(const Time& runTime)
 
     space_.read(cpmDict_);
     space_.L0 = cpmDict_.get<scalar>("spacing");
-    if (!(space_.L0 > 0))
+    if (!(space_.L0 > 0 && space_.L0 <= maxTankCoordinate))
     {
         FatalIOErrorInFunction(cpmDict_)
             << "Entry 'spacing' is " << space_.L0
@@ -147,25 +186,33 @@ Foam::cpm::cpmSettings::cpmSettings(const Time& runTime)
     }
     re_ = space_.L0*reByL0;
 
-    if (adjustTimeStep_ && !(maxCo_ > 0))
+    if (adjustTimeStep_ && !(maxCo_ > 0 && maxCo_ <= 10))
     {
         FatalIOErrorInFunction(runTime.controlDict())
-            << "Entry 'maxCo' is " << maxCo_ << ": expected > 0"
+            << "Entry 'maxCo' is " << maxCo_ << ": expected 0 < maxCo <= 10"
+            << exit(FatalIOError);
+    }
+    if (adjustTimeStep_ && !(maxDeltaT_ > 0))
+    {
+        FatalIOErrorInFunction(runTime.controlDict())
+            << "Entry 'maxDeltaT' is " << maxDeltaT_ << ": expected > 0 [s]"
             << exit(FatalIOError);
     }
 
     rho0_ = dimensionedScalar("rho", dimDensity, transportDict_).value();
     nu_ = dimensionedScalar("nu", dimViscosity, transportDict_).value();
-    if (!(rho0_ > 0))
+    // Bounds far beyond any liquid (mercury 13,600 kg/m^3, honey 1e-2
+    // m^2/s) that keep rho g H and nu U/L0^2 finite
+    if (!(rho0_ > 0 && rho0_ <= 1e5))
     {
         FatalIOErrorInFunction(transportDict_)
-            << "Entry 'rho' is " << rho0_ << ": expected > 0"
-            << exit(FatalIOError);
+            << "Entry 'rho' is " << rho0_ << ": expected 0 < rho <= 1e5"
+            << " [kg/m^3]" << exit(FatalIOError);
     }
-    if (!(nu_ >= 0))
+    if (!(nu_ >= 0 && nu_ <= 1))
     {
         FatalIOErrorInFunction(transportDict_)
-            << "Entry 'nu' is " << nu_ << ": expected >= 0"
+            << "Entry 'nu' is " << nu_ << ": expected 0 <= nu <= 1 [m^2/s]"
             << exit(FatalIOError);
     }
 
@@ -197,11 +244,27 @@ Foam::cpm::cpmSettings::cpmSettings(const Time& runTime)
                 false
             )
         );
-        g_ = space_.project(g.value());
+        const vector& gv = g.value();
+        if
+        (
+            !(std::abs(gv.x()) <= 1e3 && std::abs(gv.y()) <= 1e3
+           && std::abs(gv.z()) <= 1e3)
+        )
+        {
+            FatalErrorInFunction
+                << "Entry 'value' of " << g.objectPath() << " is " << gv
+                << ": expected a finite gravity with components within"
+                << " +-1000 m/s^2" << exit(FatalError);
+        }
+        g_ = space_.project(gv);
     }
 
-    tank_ = tankShape::New(tankDict_.subDict("tank"), space_);
-    fluid_.reset(new fluidRegion(tankDict_.subDict("fluid"), tank_->bounds()));
+    tank_ = tankShape::New(getSubDict(tankDict_, "tank"), space_);
+    checkTankSize();
+    fluid_.reset
+    (
+        new fluidRegion(getSubDict(tankDict_, "fluid"), tank_->bounds())
+    );
 
     // Free fall over ten tank sizes: no sloshing flow comes near it, a
     // blow-up passes it long before the values overflow
@@ -211,7 +274,7 @@ Foam::cpm::cpmSettings::cpmSettings(const Time& runTime)
         "speedLimit",
         std::sqrt(2*mag(g_)*10*Lmax)
     );
-    if (!(speedLimit_ > 0))
+    if (!(speedLimit_ > 0 && speedLimit_ < GREAT))
     {
         FatalIOErrorInFunction(cpmDict_)
             << "Entry 'speedLimit' is " << speedLimit_
@@ -243,7 +306,7 @@ const Foam::cpm::cpmSettings& Foam::cpm::cpmSettings::New
 
 const Foam::dictionary& Foam::cpm::cpmSettings::pressureSolverDict() const
 {
-    return solutionDict_.subDict("solvers").subDict("p");
+    return getSubDict(getSubDict(solutionDict_, "solvers"), "p");
 }
 
 
@@ -258,6 +321,47 @@ Foam::scalar Foam::cpm::cpmSettings::particleVolume() const
 {
     const scalar L0 = space_.L0;
     return space_.twoD() ? L0*L0 : L0*L0*L0;
+}
+
+
+void Foam::cpm::cpmSettings::checkFunctions() const
+{
+    const dictionary& controlDict = runTime_.controlDict();
+    const dictionary* fPtr = findSubDict(controlDict, "functions");
+    if (!fPtr || !runTime_.functionObjects().status())
+    {
+        return;
+    }
+
+    for (const entry& e : *fPtr)
+    {
+        const word& key = e.keyword();
+        if (!e.isDict())
+        {
+            if (key == "libs") continue;
+            FatalIOErrorInFunction(controlDict)
+                << "Entry 'functions/" << key << "' (line "
+                << e.startLineNumber() << ") is not a dictionary: expected "
+                << key << " { type <functionObject>; ... }"
+                << exit(FatalIOError);
+        }
+        if (!e.dict().getOrDefault<bool>("enabled", true))
+        {
+            continue;
+        }
+        if (runTime_.functionObjects().findObjectID(key) < 0)
+        {
+            const word type(e.dict().getOrDefault<word>("type", word::null));
+            FatalIOErrorInFunction(controlDict)
+                << "Function object 'functions/" << key << "' (type '"
+                << type << "') was not created (see the warning above):"
+                << " an unknown type or a library it needs not loaded."
+                << nl << "Known function object types:"
+                << nl << functionObject::dictionaryConstructorTablePtr_
+                        ->sortedToc()
+                << exit(FatalIOError);
+        }
+    }
 }
 
 

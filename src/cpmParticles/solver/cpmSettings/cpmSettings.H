@@ -114,6 +114,9 @@ class cpmSettings
             const fileName& instance
         );
 
+        //- The tank's bounds finite and its lattice below 1e9 points
+        void checkTankSize() const;
+
         //- Entry wallLayers: auto or a positive integer
         label readWallLayers() const;
 
@@ -180,6 +183,12 @@ public:
 
         //- Lattice volume of one particle: L0^3, or L0^2 in 2D
         scalar particleVolume() const;
+
+        //- Every enabled function object of controlDict's functions was
+        //  constructed: OpenFOAM only warns of an unknown type or of an
+        //  entry that is not a dictionary and runs without it. Called
+        //  before the first step, once the function objects are started.
+        void checkFunctions() const;
 
         //- Log the space, liquid and gravity
         void writeInfo(Ostream& os) const;

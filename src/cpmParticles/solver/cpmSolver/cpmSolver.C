@@ -178,7 +178,6 @@ bool Foam::cpm::cpmSolver::updateGeometry()
     time.freeSurface = cpmDiagnostics::lap(t0);
 
     ops_.update(x, kind, nbr_, &isFree_);
-    ops_.setShiftMask(isFree_, nbr_);
 
     // Isolated particles: no neighbour at all, or no usable stencil
     label nIso = 0;
@@ -201,14 +200,27 @@ void Foam::cpm::cpmSolver::corrector(const scalar dt)
     vectorField& U = cloud_.U();
     const scalarField& p = cloud_.p();
     const scalar dtByRho = dt/settings_.rho0();
+    const scalar dUMax = correctorLimit_/dt;
 
-    #pragma omp parallel for schedule(static)
+    label nLimited = 0;
+    scalar maxMove = 0;
+    #pragma omp parallel for schedule(static) \
+        reduction(+:nLimited) reduction(max:maxMove)
     for (label i = 0; i < nFluid_; ++i)
     {
-        const vector dU(space_.project(-dtByRho*ops_.grad(i, nbr_, p)));
+        vector dU(space_.project(-dtByRho*ops_.grad(i, nbr_, p)));
+        const scalar m = mag(dU);
+        maxMove = max(maxMove, m*dt);
+        if (m > dUMax)
+        {
+            dU *= dUMax/m;
+            ++nLimited;
+        }
         U[i] += dU;
         x[i] += dt*dU;
     }
+    nLimited_ = nLimited;
+    maxCorrection_ = maxMove;
 
     // The step's acceleration, for the next wall pressures and the output
     // (collisions excluded: impulsive, not a pressure gradient)
@@ -281,7 +293,7 @@ Foam::cpm::cpmSolver::cpmSolver(Time& runTime)
     (
         freeSurfaceModel::New
         (
-            settings_.cpmDict().subDict("freeSurface"), space_
+            getSubDict(settings_.cpmDict(), "freeSurface"), space_
         )
     ),
     pressure_(settings_),
@@ -291,8 +303,24 @@ Foam::cpm::cpmSolver::cpmSolver(Time& runTime)
     nFluid_(0),
     nIsolated_(0),
     nCollided_(0),
-    maxShift_(0)
+    maxShift_(0),
+    functionsChecked_(false),
+    correctorLimit_
+    (
+        space_.L0
+       *settings_.cpmDict().getOrDefault<scalar>("correctorLimit", 0.5)
+    ),
+    nLimited_(0),
+    maxCorrection_(0)
 {
+    if (!(correctorLimit_ > 0 && correctorLimit_ <= space_.L0))
+    {
+        FatalIOErrorInFunction(settings_.cpmDict())
+            << "Entry 'correctorLimit' is " << correctorLimit_/space_.L0
+            << ": expected 0 < correctorLimit <= 1 (units of spacing)"
+            << exit(FatalIOError);
+    }
+
     if (cloud_.wasRead())
     {
         Info<< "Restart: read " << cloud_.size() << " particles from "
@@ -368,6 +396,12 @@ void Foam::cpm::cpmSolver::setDeltaT()
 
 bool Foam::cpm::cpmSolver::evolve()
 {
+    if (!functionsChecked_)
+    {
+        settings_.checkFunctions();
+        functionsChecked_ = true;
+    }
+
     diagnostics_.newStep();
     cpmDiagnostics::timings& time = diagnostics_.time();
     const scalar dt = runTime_.deltaTValue();
@@ -441,6 +475,13 @@ bool Foam::cpm::cpmSolver::evolve()
     const bool ok = checkState();
 
     walls_.writeMovedOutline();
+    if (nLimited_)
+    {
+        Info<< "cpm: " << nLimited_ << " fluid particles' pressure"
+            << " correction capped at " << correctorLimit_/space_.L0
+            << " L0 (largest asked for " << maxCorrection_/space_.L0
+            << " L0)" << nl;
+    }
     if (walls_.nReflected())
     {
         Info<< "cpm: " << walls_.nReflected()

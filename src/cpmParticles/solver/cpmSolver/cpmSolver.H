@@ -32,7 +32,17 @@ Description
 Usage
     Dictionaries: see cpmSettings, tankWalls, pressureStep and the models;
     constant/cpmProperties also holds freeSurface{}, operators{},
-    densityWeight{}, collision{} and shifting{}.
+    densityWeight{}, collision{} and shifting{}, and
+    \table
+        Property        | Description                          | Required | Default
+        correctorLimit  | largest move of a particle by the pressure correction in one step [L0], 0 < c <= 1 | no | 0.5
+    \endtable
+    The corrector's move dt^2 |grad p|/rho of a particle is capped at
+    correctorLimit L0 (its velocity change scaled down, the log counts
+    them): the PPE of a cluster of particles bunched closer than L0 asks
+    for a move of a spacing or more in one step, which the next step
+    cannot follow (docs/impacts.md). A flow resolved at maxCo 0.2 never
+    comes near the cap: a velocity at most reverses, 2 maxCo L0 = 0.4 L0.
 
 SourceFiles
     cpmSolver.C
@@ -108,6 +118,19 @@ class cpmSolver
 
         //- Largest particle shift of the last step [m]
         scalar maxShift_;
+
+        //- The function objects were checked (at the first step, once
+        //  Time has started them)
+        bool functionsChecked_;
+
+        //- Largest move by the pressure correction in one step [m]
+        scalar correctorLimit_;
+
+        //- Fluid particles whose correction was capped in the last step
+        label nLimited_;
+
+        //- Largest move the last step's correction asked for [m]
+        scalar maxCorrection_;
 
         // Work arrays (grown, never shrunk)
 

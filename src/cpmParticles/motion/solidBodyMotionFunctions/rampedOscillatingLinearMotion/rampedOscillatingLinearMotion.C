@@ -69,8 +69,9 @@ Foam::solidBodyMotionFunctions::rampedOscillatingLinearMotion::rampedAmplitude
 ) const
 {
     // Also for t < 0: continuing the ramp keeps the motion smooth through
-    // t = 0, so differences there give the t -> 0+ values
-    if (t >= rampTime_)
+    // t = 0, so differences there give the t -> 0+ values. rampTime 0: no
+    // ramp (t/0 before t = 0 would be -inf)
+    if (t >= rampTime_ || !(rampTime_ > 0))
     {
         return amplitude_;
     }
@@ -135,13 +136,16 @@ bool Foam::solidBodyMotionFunctions::rampedOscillatingLinearMotion::read
             << "entry 'omega' must be >= 0 [rad/s], not " << omega_
             << exit(FatalIOError);
     }
-    if (mag(dir) < VSMALL)
+    // Scaled by its largest component first: mag of (1e300 1e300 0) would
+    // overflow
+    const scalar s = cmptMax(cmptMag(dir));
+    if (!(s > VSMALL && s <= VGREAT))
     {
         FatalIOErrorInFunction(d)
-            << "entry 'direction' must be a non-zero vector, not " << dir
-            << exit(FatalIOError);
+            << "entry 'direction' must be a non-zero finite vector, not "
+            << dir << exit(FatalIOError);
     }
-    direction_ = dir/mag(dir);
+    direction_ = (dir/s)/mag(dir/s);
 
     return true;
 }

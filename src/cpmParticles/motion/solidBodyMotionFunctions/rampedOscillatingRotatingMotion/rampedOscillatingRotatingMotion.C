@@ -87,8 +87,9 @@ Foam::solidBodyMotionFunctions::rampedOscillatingRotatingMotion::angles
 ) const
 {
     // Also for t < 0: continuing the ramp keeps the motion smooth through
-    // t = 0, so differences there give the t -> 0+ values
-    const scalar ramp = (t < rampTime_) ? t/rampTime_ : 1;
+    // t = 0, so differences there give the t -> 0+ values. rampTime 0: no
+    // ramp (t/0 before t = 0 would be -inf)
+    const scalar ramp = (rampTime_ > 0 && t < rampTime_) ? t/rampTime_ : 1;
 
     return Vector2D<scalar>
     (

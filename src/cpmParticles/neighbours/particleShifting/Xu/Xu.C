@@ -34,12 +34,11 @@ Foam::cpm::shiftingModels::Xu::Xu
 :
     particleShifting(space, dict),
     coeff_(dict.getOrDefault<scalar>("coefficient", 0.04)),
-    surface_(dict.getOrDefault<bool>("freeSurface", true)),
     maxShift_(dict.getOrDefault<scalar>("maxShift", 0.1))
 {
     checkKeywords
     (
-        dict, {"type", "coefficient", "freeSurface", "maxShift"}
+        dict, {"type", "coefficient", "maxShift"}
     );
     if (!(maxShift_ > 0 && maxShift_ <= 0.5))
     {
@@ -85,7 +84,7 @@ Foam::scalar Foam::cpm::shiftingModels::Xu::apply
     {
         vector d(Zero);
         const label b = nbr.begin(i), e = nbr.end(i);
-        if ((surface_ || !isFree[i]) && e > b)
+        if (e > b)
         {
             scalar rbar = 0;
             bool nearSurface = isFree[i];
@@ -151,8 +150,7 @@ void Foam::cpm::shiftingModels::Xu::writeInfo(Ostream& os) const
 {
     os  << "shifting: Xu (Xu et al. 2009, coefficient " << coeff_
         << ", at most " << maxShift_ << " L0 per step"
-        << (surface_ ? ", free-surface particles along the surface" : "")
-        << ")" << nl;
+        << ", free-surface particles along the surface)" << nl;
 }
 
 

@@ -23,9 +23,11 @@ Description
     so the surface layer is not pushed outwards.
 
     Why: without shifting a gently sloshing tank became disordered after a
-    few periods. Free-surface particles are shifted too (along the surface,
-    freeSurface yes): they are Dirichlet (p = 0), so nothing else keeps two
-    of them apart. Measurements: docs/particleShiftingAndCollision.md.
+    few periods. Free-surface particles are shifted too (along the
+    surface): they are Dirichlet (p = 0), so nothing else keeps two of them
+    apart (leaving them alone, the former 'freeSurface no', was worse in
+    every case measured and is gone). Measurements:
+    docs/particleShiftingAndCollision.md.
 
 Usage
     In constant/cpmProperties:
@@ -34,7 +36,7 @@ Usage
     {
         type            Xu;
         coefficient     0.04;   // C of Xu et al. (0.01 - 0.1)
-        freeSurface     yes;    // shift surface particles along the surface
+        maxShift        0.1;    // [L0] largest shift per step
     }
     \endverbatim
 
@@ -42,7 +44,6 @@ Usage
         Property    | Description                                      | Req'd | Default
         type        | Xu                                               | no    | Xu
         coefficient | C, 0 <= C <= 1 (Xu et al.: 0.01 - 0.1)           | no    | 0.04
-        freeSurface | shift free-surface particles (along the surface) | no    | yes
         maxShift    | largest shift per step [L0], 0 < x <= 0.5          | no    | 0.1
     \endtable
 
@@ -78,9 +79,6 @@ class Xu
 
         scalar coeff_;
 
-        //- Shift free-surface particles too (along the surface only)
-        bool surface_;
-
         //- Largest shift of a particle in one step, in units of L0
         scalar maxShift_;
 
@@ -110,10 +108,6 @@ public:
             return coeff_;
         }
 
-        bool shiftFreeSurface() const
-        {
-            return surface_;
-        }
 
         virtual scalar apply
         (

@@ -31,7 +31,7 @@ Foam::cpm::pressureSources::incremental::incremental
     const dictionary& cpmDict
 )
 :
-    gamma_(cpmDict.getOrDefault<scalar>("densityRelaxation", 0.05)),
+    gamma_(cpmDict.getOrDefault<scalar>("densityRelaxation", 0.1)),
     rhoN_()
 {
     if (!(gamma_ > 0 && gamma_ <= 1))

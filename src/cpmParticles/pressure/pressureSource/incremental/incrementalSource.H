@@ -25,8 +25,11 @@ Usage
     \table
         Property          | Description                   | Required | Default
         pressureSource    | incremental                   | no       | incremental
-        densityRelaxation | gamma, in (0, 1]              | no       | 0.05
+        densityRelaxation | gamma, in (0, 1]              | no       | 0.1
     \endtable
+    gamma 0.1: the value that holds both the liquid volume of the violent
+    roll-and-pitch hard case and the free-sloshing period (measurements in
+    docs/impacts.md, section 6).
 
 SourceFiles
     incrementalSource.C
