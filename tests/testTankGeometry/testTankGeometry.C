@@ -979,6 +979,26 @@ int main()
             ioError([&]() { const dictionary d(surfaceDict("open.stl")); tankShapes::triSurfaceTank t(d, sp); })
         );
 
+        // An inside-out surface (every face reversed) is detected and turned
+        // outwards: the same tank as the outward one
+        {
+            const tankOutlineMesh b(tankOutlineMesh::box(point(0, 0, 0), point(0.2, 0.2, 0.2)));
+            faceList f(b.faces());
+            for (face& fc : f) fc.flip();
+            writeSTL(surfDir/"insideOut.stl", b.points(), f);
+            const dictionary d(surfaceDict("insideOut.stl"));
+            const tankShapes::triSurfaceTank t(d, sp);
+            const scalar V = t.volume();
+            check
+            (
+                mag(V - 0.008) < 1e-6*0.008 && t.inside(point(0.1, 0.1, 0.1))
+             && !t.inside(point(0.3, 0.1, 0.1)),
+                "triSurface inside out (every face reversed): turned outwards,"
+                " volume and inside test as the outward surface",
+                fmt("volume %.12g m^3 (0.008; STL is single precision)", V)
+            );
+        }
+
         const boundBox bb(point(0, 0, 0), point(0.5, 0.4, 0.37));
         auto fluid = [&](const std::string& s)
         {
