@@ -26,6 +26,8 @@ Functions
     rewriteCloudForTime0(dir, f)    a cloud folder copied from another time made the state at time 0,
                                     U replaced by f(U, kind) per particle
     check(ok, what, figures)        print 'PASS: what (figures)' or 'FAIL: ...', return ok
+    figure(name, value)             append 'name value' to the file $CPM_FIGURES if set (the figures of an
+                                    accuracy check for tests/benchmarks/speedVsError)
 """
 
 import math
@@ -295,3 +297,11 @@ def check(ok, what, figures=""):
     """Print one PASS/FAIL line; returns ok."""
     print("%s: %s%s" % ("PASS" if ok else "FAIL", what, " (%s)" % figures if figures else ""), flush=True)
     return ok
+
+
+def figure(name, value):
+    """Append 'name value' to the file named by $CPM_FIGURES (nothing when it is unset)."""
+    path = os.environ.get("CPM_FIGURES")
+    if path:
+        with open(path, "a") as f:
+            f.write("%s %.10g\n" % (name, value))

@@ -128,6 +128,8 @@ def main(argv):
         emax = errs[kMax] if errs else float("nan")
         simAmp = max(abs(s) for s in sim) if sim else float("nan")
         report = cc.check if name in checked else info
+        if name in checked:
+            cc.figure("gaugeError." + name, 100 * emax / amp if amp else float("nan"))
         ok &= report(
             reached and emax <= TOL * amp,
             "gauge %s (x = %g m, %g L0 from the wall): max |eta - eta_lin| <= 10 %% of max |eta_lin| over %.2f s"

@@ -262,6 +262,8 @@ def checkPeriod(case, L, d, a, gauge, g):
     T, Td, Tu, cr, level, nPer = periodFromCrossings(tx, xG)
     err = (T - T1) / T1 if T == T else float("nan")
     Tfit, relRes = periodFromSineFit(tx, xG, omega1)
+    cc.figure("periodError", 100 * err)
+    cc.figure("fitPeriodError", 100 * (Tfit - T1) / T1)
     ok = cc.check(nPer >= 3 and abs(err) <= TOL,
                   "first-mode period within 3 % of linear theory (liquid centre of gravity, zero crossings)",
                   "T = %.5f s (down-crossings %.5f, up-crossings %.5f, %d whole periods), theory T1 = %.5f s "

@@ -84,6 +84,8 @@ def main():
            None if worst is None else tuple(round(v, 5) for v in x1[worst]),
            p[worst] if worst is not None else float("nan")),
     )
+    cc.figure("pError", 100 * errD / pScale)
+    cc.figure("pErrorLevel", 100 * errS / pScale)
     okS = abs(zs - d) <= L0
     ok &= cc.check(okS, "free-surface level zs within L0 of the nominal depth d",
                    "zs - d = %.3f L0, %d surface particles in the top layer" % ((zs - d) / L0, len(top)))

@@ -116,6 +116,10 @@ def main():
         if lo <= p2[i] <= hi:
             inside += 1
     frac = inside / len(sel) if sel else 0.0
+    cc.figure("sensor2Peak", pk)
+    cc.figure("sensor2PeakTime", tpk)
+    cc.figure("sensor2BandMedian", medPeak)
+    cc.figure("bandFraction", 100 * frac)
     ok &= cc.check(frac >= 0.8, "Lobovsky: at least 80 % of sensor 2's record over t* = 2-6 inside the band",
                    "%.1f %% of %d samples" % (100 * frac, len(sel)))
 
@@ -132,6 +136,8 @@ def main():
         # mean over t* = 3.5-5.5 (run-up phase)
         mS = [sim[i] for i in range(len(tstar)) if 3.5 <= tstar[i] <= 5.5]
         mE = [ep[i] for i in range(len(et)) if 3.5 <= et[i] <= 5.5]
+        cc.figure("sensor%dPeak" % (k + 1), sim[iS])
+        cc.figure("sensor%dPeakRun5" % (k + 1), ep[iE])
         print("INFO: sensor %d (z = %s mm): peak %.2f at t* = %.2f (run 5: %.2f at %.2f); mean over t* = 3.5-5.5 "
               "%.3f (run 5: %.3f)" % (k + 1, (3, 15, 30, 80)[k], sim[iS], tstar[iS], ep[iE], et[iE],
                                       sum(mS) / max(len(mS), 1), sum(mE) / max(len(mE), 1)))
@@ -144,6 +150,7 @@ def main():
         for r in rec:
             if r[0] <= 7.0 and r[0] >= gts[0]:
                 diffs.append(abs(interp(gts, [v[k] / H for v in gh], r[0]) - r[1]))
+        cc.figure("levelError.H%d" % (k + 1), sum(diffs) / max(len(diffs), 1))
         print("INFO: water level H%d: mean |h_sim - h_exp|/H over t* <= 7 = %.3f (%s, %d points)"
               % (k + 1, sum(diffs) / max(len(diffs), 1), fname, len(diffs)))
     return ok

@@ -71,6 +71,7 @@ Foam::label Foam::cpm::cellLinkedList::bin
             cellOf_[i] = 0;
             sorted_[i] = i;
         }
+        xSorted_ = x;
         return far;
     }
 
@@ -103,6 +104,12 @@ Foam::label Foam::cpm::cellLinkedList::bin
     {
         sorted_[cursor_[cellOf_[i]]++] = i;
     }
+    xSorted_.resize(n);
+    #pragma omp parallel for schedule(static)
+    for (label k = 0; k < n; ++k)
+    {
+        xSorted_[k] = x[sorted_[k]];
+    }
 
     return -1;
 }
@@ -134,6 +141,7 @@ Foam::label Foam::cpm::cellLinkedList::build
 
     const label nc[3] = {nc_[0], nc_[1], nc_[2]};
     const scalar r2 = radius*radius;
+    const vector* xs = xSorted_.cdata();
 
     // Visit the neighbours of i; the same loop counts and fills
     auto visit = [&](const label i, auto&& action)
@@ -157,10 +165,13 @@ Foam::label Foam::cpm::cellLinkedList::build
                 const label e = cellStart_[row + hi0 + 1];
                 for (label k = s; k < e; ++k)
                 {
-                    const label j = sorted_[k];
-                    if (j != i && magSqr(x[j] - xi) < r2)
+                    if (magSqr(xs[k] - xi) < r2)
                     {
-                        action(j);
+                        const label j = sorted_[k];
+                        if (j != i)
+                        {
+                            action(j);
+                        }
                     }
                 }
             }

@@ -92,6 +92,10 @@ class cellLinkedList
         //- Particle indices sorted by cell
         DynamicList<label> sorted_;
 
+        //- The positions in sorted_'s order: the neighbour search reads the
+        //  candidates of a cell row contiguously instead of gathering them
+        DynamicList<vector> xSorted_;
+
         //- Per-cell fill cursor
         DynamicList<label> cursor_;
 
