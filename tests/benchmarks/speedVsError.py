@@ -16,6 +16,7 @@ Wall time is that of the case's main solver run (cpmRunSolver's solverWallTime),
 A check that fails at a coarse spacing does not stop the report: its figures are what the report is for.
 """
 import datetime
+import importlib.util
 import json
 import math
 import os
@@ -127,34 +128,26 @@ def readLog(path):
     return fluid, wall, steps, clock, iters[len(iters) // 2] if iters else 0
 
 
+# The case tests' reader and the prismatic test's harmonic fit (component at one frequency), not copies
+sys.path.insert(0, os.path.join(TOP, "tests", "cases"))
+import cpmCase as cc  # noqa: E402
+_spec = importlib.util.spec_from_file_location(
+    "prismaticCheck", os.path.join(TOP, "tests", "cases", "prismaticTank", "check.py"))
+prismaticCheck = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(prismaticCheck)
+
 PRISMATIC_END = 12.0    # [s] the ramp ends at 10 s; 2 excitation periods after it
 PRISMATIC_REF = 0.008   # [m] the paper's spacing: the reference run
-
-
-def harmonic(t, y, w):
-    """Amplitude of the component at angular frequency w of y(t): least-squares a + b cos + c sin."""
-    n = len(t)
-    basis = ([1.0] * n, [math.cos(w * ti) for ti in t], [math.sin(w * ti) for ti in t])
-    A = [[sum(p * q for p, q in zip(bi, bj)) for bj in basis] for bi in basis]
-    r = [sum(p * q for p, q in zip(bi, y)) for bi in basis]
-    sys.path.insert(0, os.path.join(TOP, "tests", "cases"))
-    import cpmCase
-    x = cpmCase.solveLinear(A, r)
-    return math.hypot(x[1], x[2])
 
 
 def prismaticRun(caseDir, L0, figs):
     """tutorials/prismaticTank (omega_L0, shipped defaults) at spacing L0 to PRISMATIC_END: E1 and P1 at the
     excitation frequency over t >= rampTime, written to figs; returns the run script's status."""
     import shutil
-    sys.path.insert(0, os.path.join(TOP, "tests", "cases"))
-    import cpmCase as cc
     if os.path.isdir(caseDir):
         shutil.rmtree(caseDir)
     shutil.copytree(os.path.join(TOP, "tutorials", "prismaticTank"), caseDir)
-    for f in ("Allclean",):
-        subprocess.call(["bash", os.path.join(caseDir, f)], cwd=caseDir, stdout=subprocess.DEVNULL,
-                        stderr=subprocess.DEVNULL)
+    subprocess.call(["bash", "./Allclean"], cwd=caseDir, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     subprocess.check_call(["bash", "./Allrun", "-set-only"], cwd=caseDir, stdout=subprocess.DEVNULL)
     cc.foamDict(os.path.join(caseDir, "constant", "cpmProperties"), "spacing", "-set", "%g" % L0)
     cc.foamDict(os.path.join(caseDir, "system", "controlDict"), "endTime", "-set", "%g" % PRISMATIC_END)
@@ -170,10 +163,10 @@ def prismaticRun(caseDir, L0, figs):
         try:
             _, g = cc.readColumns(os.path.join(caseDir, "postProcessing", "waveGauges", "0", "height.dat"))
             win = [r for r in g if r[0] >= t0]
-            f.write("E1 %.10g\n" % harmonic([r[0] for r in win], [r[1] for r in win], omega))
+            f.write("E1 %.10g\n" % prismaticCheck.harmonic([r[0] for r in win], [r[1] for r in win], omega))
             _, p = cc.readColumns(os.path.join(caseDir, "postProcessing", "pressureSensors", "0", "p"))
             win = [r for r in p if r[0] >= t0]
-            f.write("P1 %.10g\n" % harmonic([r[0] for r in win], [r[1] for r in win], omega))
+            f.write("P1 %.10g\n" % prismaticCheck.harmonic([r[0] for r in win], [r[1] for r in win], omega))
             f.write("P1max %.10g\n" % max(r[1] for r in win))
         except (OSError, ValueError, IndexError) as e:
             print("prismaticTank L0 %g: no figures (%s)" % (L0, e))
