@@ -268,7 +268,7 @@ def writeReport(results):
              "its own). The README's section \"Speed against error\" reads these tables.",
              "", "Regenerate: `tests/benchmarks/speedVsError` (the five default cases, about 25 min), "
              "`tests/benchmarks/speedVsError -cases freeSloshing2D,forcedSway2D` (a subset; the other rows "
-             "are kept), `-cases prismaticTank` (about 2 h), `-cases \"\"` (this file from the JSON only).", ""]
+             "are kept), `-cases prismaticTank` (73 min on 2026-12-22), `-cases \"\"` (this file from the JSON only).", ""]
     for name in CASES:
         rows = [r for r in results if r["case"] == name]
         if not rows:
@@ -308,6 +308,8 @@ def main():
             results.append(row)
             json.dump(results, open(JSON, "w"), indent=1)
     writeReport(results)
+    # again: writeReport sets the prismatic runs' errors (against the reference run), which the plot reads
+    json.dump(results, open(JSON, "w"), indent=1)
     print("wrote %s and %s" % (os.path.relpath(MD, TOP), os.path.relpath(JSON, TOP)))
     plot = os.path.join(TOP, "tests", "benchmarks", "speedVsErrorPlot.py")
     if subprocess.call(["/usr/bin/python3", "-c", "import matplotlib"], stderr=subprocess.DEVNULL) == 0:

@@ -24,7 +24,7 @@ for k, name in enumerate(sorted({r["case"] for r in rows})):
     if rs:
         ax.loglog([r["clock"] for r in rs], [r["error"] for r in rs], "o-", color=color, label=name)
         for r in rs:
-            ax.annotate("%g" % (1000 * r["L0"]), (r["clock"], r["error"]), textcoords="offset points",
+            ax.annotate("%.3g" % (1000 * r["L0"]), (r["clock"], r["error"]), textcoords="offset points",
                         xytext=(4, 4), fontsize=7, color=color)
     for r in rows:
         if r["case"] == name and r["setting"] in marks and r["error"] == r["error"] and r["error"] > 0 \

@@ -34,6 +34,7 @@ SourceFiles
 #include "label.H"
 #include "dictionary.H"
 #include "Enum.H"
+#include "DynamicList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -92,6 +93,22 @@ struct spaceInfo
         return v;
     }
 };
+
+
+//- Resize a work array whose length drifts from step to step (neighbour
+//  pairs, matrix entries, Krylov vectors). DynamicList doubles its
+//  capacity whenever it is resized past it: for the arrays of 30-40
+//  entries per particle, one step with a few more pairs than any before
+//  would double their share of the peak memory. Grow by an eighth instead.
+template<class T, int SizeMin>
+inline void resizeWork(DynamicList<T, SizeMin>& list, const label n)
+{
+    if (n > list.capacity())
+    {
+        list.setCapacity(n + n/8);
+    }
+    list.resize(n);
+}
 
 
 //- Entry key of dict, one of names (deflt when the entry is absent). A

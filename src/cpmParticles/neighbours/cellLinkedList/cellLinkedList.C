@@ -192,7 +192,7 @@ Foam::label Foam::cpm::cellLinkedList::build
         off[i + 1] += off[i];
     }
 
-    nbr.indices_.resize(off[n]);
+    resizeWork(nbr.indices_, off[n]);
     label* idx = nbr.indices_.begin();
 
     #pragma omp parallel for schedule(static)

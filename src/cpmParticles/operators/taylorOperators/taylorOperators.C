@@ -249,8 +249,8 @@ void Foam::cpm::taylorOperators::update
 )
 {
     const label n = x.size();
-    gradCoeff_.resize(nbr.nPairs());
-    lapCoeff_.resize(nbr.nPairs());
+    resizeWork(gradCoeff_, nbr.nPairs());
+    resizeWork(lapCoeff_, nbr.nPairs());
     level_.resize(n);
 
     const bool threeD = (space_.nDims == 3);

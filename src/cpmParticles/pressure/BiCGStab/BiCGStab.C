@@ -7,6 +7,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "BiCGStab.H"
+#include "cpmTypes.H"
 #include "cpmVectorOps.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -46,14 +47,14 @@ Foam::solverPerformance Foam::cpm::BiCGStab::solve
 
     const label n = A.n();
 
-    r_.resize(n);
-    rHat_.resize(n);
-    p_.resize(n);
-    v_.resize(n);
-    s_.resize(n);
-    t_.resize(n);
-    pHat_.resize(n);
-    sHat_.resize(n);
+    resizeWork(r_, n);
+    resizeWork(rHat_, n);
+    resizeWork(p_, n);
+    resizeWork(v_, n);
+    resizeWork(s_, n);
+    resizeWork(t_, n);
+    resizeWork(pHat_, n);
+    resizeWork(sHat_, n);
 
     scalar* __restrict__ r = r_.data();
     scalar* __restrict__ rHat = rHat_.data();

@@ -7,6 +7,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "GMRES.H"
+#include "cpmTypes.H"
 #include "cpmVectorOps.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -57,10 +58,10 @@ Foam::solverPerformance Foam::cpm::GMRES::solve
     const label m = nKrylov_;
     const label ldH = m + 1;
 
-    r_.resize(n);
-    w_.resize(n);
-    z_.resize(n);
-    V_.resize(n*(m + 1));
+    resizeWork(r_, n);
+    resizeWork(w_, n);
+    resizeWork(z_, n);
+    resizeWork(V_, n*(m + 1));
     H_.resize(ldH*m);
     cs_.resize(m);
     sn_.resize(m);

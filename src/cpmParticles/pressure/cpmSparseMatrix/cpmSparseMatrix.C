@@ -7,6 +7,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "cpmSparseMatrix.H"
+#include "cpmTypes.H"
 #include "error.H"
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -27,7 +28,7 @@ void Foam::cpm::cpmSparseMatrix::setPattern
     n_ = n;
 
     // DynamicList::resize only reallocates beyond the capacity reached
-    rowStart_.resize(n + 1);
+    resizeWork(rowStart_, n + 1);
     rowStart_[0] = 0;
     for (label i = 0; i < n; ++i)
     {
@@ -41,9 +42,9 @@ void Foam::cpm::cpmSparseMatrix::setPattern
     }
 
     const label nz = rowStart_[n];
-    cols_.resize(nz);
-    vals_.resize(nz);
-    diagPos_.resize(n);
+    resizeWork(cols_, nz);
+    resizeWork(vals_, nz);
+    resizeWork(diagPos_, n);
 }
 
 

@@ -189,7 +189,23 @@ void Foam::cpm::cpmDiagnostics::writeStep
         << " operators " << timings_.operators
         << " freeSurface " << timings_.freeSurface
         << " pressure " << timings_.pressure
-        << " update " << timings_.update << nl;
+        << " update " << timings_.update;
+    // The optional models active in this run, each its share of update
+    const std::pair<const char*, scalar> models[] =
+    {
+        {"viscosity", timings_.viscosity},
+        {"wallFriction", timings_.wallFriction},
+        {"collision", timings_.collision},
+        {"shifting", timings_.shifting}
+    };
+    bool first = true;
+    for (const auto& m : models)
+    {
+        if (m.second < 0) continue;
+        Info<< (first ? " (" : " ") << m.first << ' ' << m.second;
+        first = false;
+    }
+    Info<< (first ? "" : ")") << nl;
 }
 
 

@@ -45,7 +45,8 @@ class cpmDiagnostics
 {
 public:
 
-    //- Wall-clock seconds of the parts of a step
+    //- Wall-clock seconds of the parts of a step. The optional models'
+    //  shares of update are negative when the model is off (not printed)
     struct timings
     {
         scalar neighbours = 0;
@@ -53,6 +54,10 @@ public:
         scalar freeSurface = 0;
         scalar pressure = 0;
         scalar update = 0;
+        scalar viscosity = -1;
+        scalar wallFriction = -1;
+        scalar collision = -1;
+        scalar shifting = -1;
     };
 
     //- Elapsed seconds since t0, and reset t0

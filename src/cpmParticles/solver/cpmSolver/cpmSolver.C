@@ -136,7 +136,11 @@ void Foam::cpm::cpmSolver::predictor(const scalar dt)
         U0_[i] = U[i];
     }
 
-    // Viscous term from the previous step's operators
+    cpmDiagnostics::timings& time = diagnostics_.time();
+    auto t0 = steady_clock::now();
+
+    // Viscous term from the previous step's operators (without it this
+    // loop is a streaming pass, so its time is the viscosity's cost)
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < nFluid_; ++i)
     {
@@ -147,10 +151,14 @@ void Foam::cpm::cpmSolver::predictor(const scalar dt)
         }
         Ustar_[i] = space_.project(U[i] + dt*a);
     }
+    time.viscosity = viscous ? cpmDiagnostics::lap(t0) : -1;
+
     friction_->apply
     (
         x, U, cloud_.kind(), walls_.normals(), nbr_, nFluid_, dt, Ustar_
     );
+    time.wallFriction =
+        (friction_->type() != "none") ? cpmDiagnostics::lap(t0) : -1;
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < nFluid_; ++i)
     {
@@ -462,13 +470,18 @@ bool Foam::cpm::cpmSolver::evolve()
     corrector(dt);
 
     // 7. Collision of pairs that came too close
+    auto tModel = steady_clock::now();
     nCollided_ = collision_->apply(x, U, kind, nbr_, nFluid_, dt);
+    time.collision =
+        (collision_->type() != "none") ? cpmDiagnostics::lap(tModel) : -1;
 
     // 8. Shifting against disorder
     maxShift_ = shifting_->apply
     (
         x, kind, isFree_, nbr_, nFluid_, maxFluidSpeed(), dt
     );
+    time.shifting =
+        (shifting_->type() != "none") ? cpmDiagnostics::lap(tModel) : -1;
     time.update = tPredictor + cpmDiagnostics::lap(t0);
 
     label nFree = 0;

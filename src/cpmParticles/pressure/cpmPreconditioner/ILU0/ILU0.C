@@ -7,6 +7,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "ILU0.H"
+#include "cpmTypes.H"
 #include "cpmVectorOps.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -40,8 +41,8 @@ void Foam::cpm::ILU0::update(const cpmSparseMatrix& A)
     const label n = A.n();
     const label nz = A.nnz();
 
-    lu_.resize(nz);
-    invDiag_.resize(n);
+    resizeWork(lu_, nz);
+    resizeWork(invDiag_, n);
     if (colPos_.size() < n)
     {
         const label old = colPos_.size();
