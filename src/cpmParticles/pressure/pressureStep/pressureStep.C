@@ -8,6 +8,8 @@ License
 
 #include "pressureStep.H"
 
+#include <chrono>
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::cpm::pressureStep::pressureStep(const cpmSettings& settings)
@@ -17,7 +19,8 @@ Foam::cpm::pressureStep::pressureStep(const cpmSettings& settings)
     source_(pressureSource::New(settings.cpmDict())),
     solver_(cpmLinearSolver::New("p", settings.pressureSolverDict())),
     fallback_(),
-    nFallbackSolves_(0)
+    nFallbackSolves_(0),
+    assemblyTime_(0)
 {
     // Entry 'fallback' of solvers.p: a solver sub-dictionary, or a solver
     // name, or none
@@ -70,6 +73,7 @@ Foam::solverPerformance Foam::cpm::pressureStep::solve
 )
 {
     const scalar rho0 = settings_.rho0();
+    const auto t0 = std::chrono::steady_clock::now();
 
     source_->source(rhoStar, rho0, dt, b_);
     ppe_.assemble
@@ -77,6 +81,10 @@ Foam::solverPerformance Foam::cpm::pressureStep::solve
         x, kind, isFree, nbr, ops, weight, b_, rho0, settings_.g(), a,
         wallNormal
     );
+    assemblyTime_ = std::chrono::duration<scalar>
+    (
+        std::chrono::steady_clock::now() - t0
+    ).count();
 
     pOld_ = p;
     solverPerformance perf = ppe_.solve(solver_(), p);

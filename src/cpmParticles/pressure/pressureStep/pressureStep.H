@@ -68,6 +68,9 @@ class pressureStep
         //- Number of solves that needed the fallback
         label nFallbackSolves_;
 
+        //- Wall time of the last solve's source and matrix assembly [s]
+        scalar assemblyTime_;
+
         // Work arrays (grown, never shrunk)
 
             scalarField b_;
@@ -118,6 +121,9 @@ public:
         const pressureEquation& equation() const { return ppe_; }
 
         label nFallbackSolves() const { return nFallbackSolves_; }
+
+        //- Wall time of the last solve's assembly (source and matrix) [s]
+        scalar assemblyTime() const { return assemblyTime_; }
 
         //- Log the solver, source and wall condition
         void writeInfo(Ostream& os) const;

@@ -189,6 +189,7 @@ void Foam::cpm::cpmDiagnostics::writeStep
         << " operators " << timings_.operators
         << " freeSurface " << timings_.freeSurface
         << " pressure " << timings_.pressure
+        << " (assembly " << timings_.pressureAssembly << ")"
         << " update " << timings_.update;
     // The optional models active in this run, each its share of update
     const std::pair<const char*, scalar> models[] =

@@ -45,14 +45,16 @@ class cpmDiagnostics
 {
 public:
 
-    //- Wall-clock seconds of the parts of a step. The optional models'
-    //  shares of update are negative when the model is off (not printed)
+    //- Wall-clock seconds of the parts of a step. pressureAssembly is the
+    //  source and matrix part of pressure; the optional models' shares of
+    //  update are negative when the model is off (not printed)
     struct timings
     {
         scalar neighbours = 0;
         scalar operators = 0;
         scalar freeSurface = 0;
         scalar pressure = 0;
+        scalar pressureAssembly = 0;
         scalar update = 0;
         scalar viscosity = -1;
         scalar wallFriction = -1;

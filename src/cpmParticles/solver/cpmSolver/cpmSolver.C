@@ -455,6 +455,7 @@ bool Foam::cpm::cpmSolver::evolve()
         walls_.normals(), nFluid_, cloud_.p()
     );
     time.pressure = cpmDiagnostics::lap(t0);
+    time.pressureAssembly = pressure_.assemblyTime();
     if (!perf.converged())
     {
         return diagnostics_.fail
