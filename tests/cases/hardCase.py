@@ -17,7 +17,8 @@ with fewer than half the lattice's neighbours within 1.5 L0), steps and wall tim
 With --impacts, the case's hard event is checked to happen: the sensors of the cpmProbes function
 object <probes> (postProcessing/<probes>/0/p) read above pMin [Pa] in at least nMin separate events
 in all (counted per sensor; an event ends when its sensor reads below pMin/2, or is dry, for 0.1 s),
-so that the case cannot pass by never reaching its impacts.
+so that the case cannot pass by never reaching its impacts (nMin 0: the events are only printed), and
+the function object's impacts.dat, if any, is checked against a recount of its p record.
 """
 import math
 import re
@@ -196,11 +197,14 @@ def main():
         fo = os.path.join(case, "postProcessing", probes, "0", "impacts.dat")
         if os.path.isfile(fo):
             ok &= checkImpactTable(name, fo, table)
-        ok &= cc.check(total >= nMin,
-                       "%s: the impacts happen: the sensors of %s above %g Pa in at least %d events"
-                       % (name, probes, pMin, nMin),
-                       "%d events; per sensor: %s" % (total, "; ".join(
-                           "%d (peaks %s Pa)" % (e, " ".join("%.0f" % v for v in pk[:12])) for e, pk in perProbe)))
+        events = "%d events; per sensor: %s" % (total, "; ".join(
+            "%d (peaks %s Pa)" % (e, " ".join("%.0f" % v for v in pk[:12])) for e, pk in perProbe))
+        if nMin > 0:
+            ok &= cc.check(total >= nMin,
+                           "%s: the impacts happen: the sensors of %s above %g Pa in at least %d events"
+                           % (name, probes, pMin, nMin), events)
+        else:
+            print("info: %s: the sensors of %s above %g Pa: %s" % (name, probes, pMin, events))
 
     L0 = cc.dictScalar(os.path.join(case, "constant", "cpmProperties"), "spacing")
     twoD = int(cc.dictScalar(os.path.join(case, "constant", "cpmProperties"), "dimensions")) == 2
