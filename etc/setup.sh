@@ -104,7 +104,8 @@ then
 fi
 
 if [ -f "$stamp" ] && ls "$thirdParty"/OpenFOAM/platforms/tools/*/wmkdepend >/dev/null 2>&1 \
-   && command -v foamDictionary >/dev/null 2>&1 && [ -f /usr/include/hypre/HYPRE.h ]
+   && command -v foamDictionary >/dev/null 2>&1 && [ -f /usr/include/hypre/HYPRE.h ] \
+   && command -v mpirun >/dev/null 2>&1
 then
     exit 0
 fi
@@ -113,7 +114,7 @@ asRoot() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi; }
 
 # 1. Debian packages
 need=()
-for pkg in openfoam libeigen3-dev libsuitesparse-dev libhypre-dev m4 dpkg-dev bzip2 patch flex g++ make
+for pkg in openfoam libeigen3-dev libsuitesparse-dev libhypre-dev openmpi-bin m4 dpkg-dev bzip2 patch flex g++ make
 do
     dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" \
         || need+=("$pkg")

@@ -41,6 +41,7 @@ Description
 using namespace Foam;
 #include "cpmSolver.H"
 #include "cpmTime.H"
+#include "cpmDomain.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -50,9 +51,18 @@ int main(int argc, char *argv[])
     (
         "Consistent Particle Method solver for violent sloshing in tanks"
     );
-    argList::noParallel();
 
-    #include "setRootCase.H"
+    // setRootCase.H, except that a parallel run creates its processorN
+    // folders: the solver decomposes the particles itself (no decomposePar)
+    argList args(argc, argv);
+    if (Pstream::parRun())
+    {
+        cpm::prepareProcessorCase(args);
+    }
+    if (!args.checkRootCase())
+    {
+        FatalError.exit();
+    }
 
     // createTime.H, with the restart and run-time checks of cpmTime
     Info<< "Create time\n" << endl;

@@ -51,7 +51,7 @@ def usage():
     sys.stderr.write(__doc__ if __doc__ else "")
     sys.stderr.write("Usage: checkCase.py CASE TIME N PNG [--wall NWALL] "
                      "[--tank-bounds XMIN XMAX YMIN YMAX ZMIN ZMAX] "
-                     "[--no-inside]\n")
+                     "[--no-inside] [--margin M] [--decomposed]\n")
     sys.exit(2)
 
 
@@ -64,6 +64,7 @@ expectWall = None
 tankBounds = None
 checkInside = True
 margin = 0.0
+decomposed = False
 while opts:
     o = opts.pop(0)
     if o == "--wall" and opts:
@@ -74,6 +75,8 @@ while opts:
         checkInside = False
     elif o == "--margin" and opts:
         margin = float(opts.pop(0))
+    elif o == "--decomposed":
+        decomposed = True
     else:
         usage()
 
@@ -88,6 +91,11 @@ if not os.path.isfile(foamFile):
     sys.exit(1)
 
 reader = OpenFOAMReader(FileName=foamFile)
+if decomposed:
+    # A parallel run: processorN/<time>/lagrangian/cpmCloud and
+    # processorN/constant/polyMesh, appended by the reader
+    reader.CaseType = "Decomposed Case"
+    reader.UpdatePipelineInformation()
 # positions hold only "(x y z) celli" (the legacy format cpmSloshFoam writes)
 reader.Lagrangianpositionswithoutextradata = 1
 available = list(reader.GetProperty("MeshRegions").Available)

@@ -8,6 +8,7 @@ License
 
 #include "cpmLiquidState.H"
 #include "addToRunTimeSelectionTable.H"
+#include "PstreamReduceOps.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -174,8 +175,12 @@ bool Foam::functionObjects::cpmLiquidState::execute()
     const labelField& fs = cloud.freeSurface();
     const label n = x.size();
 
-    const bool withAcc = havePrev_ && Uprev_.size() == n;
-    const vector* Up = withAcc ? Uprev_.cdata() : nullptr;
+    // A parallel run's particles change process and order between steps:
+    // the solver keeps (U^{n+1} - U^n)/dt with each particle instead
+    const bool par = Pstream::parRun();
+    const bool withAcc = havePrev_ && (par || Uprev_.size() == n);
+    const vector* Up = (withAcc && !par) ? Uprev_.cdata() : nullptr;
+    const vectorField& aCloud = cloud.stepAcceleration();
     const scalar invDt = withAcc ? 1/dt : 0;
 
     const septernion T(info_.tankPose());
@@ -196,11 +201,16 @@ bool Foam::functionObjects::cpmLiquidState::execute()
         reduction(+:sx,sy,sz,fx,fy,fz,mx,my,mz,vol,dErr,ke,nFluid,nInside,nOut)
     for (label i = 0; i < n; ++i)
     {
-        if (kind[i] != cpm::FLUID) continue;
+        if (kind[i] != cpm::FLUID || !cloud.owned(i)) continue;
 
         const vector& xi = x[i];
         const vector& Ui = U[i];
-        const vector a(withAcc ? (Ui - Up[i])*invDt : vector::zero);
+        const vector a
+        (
+            !withAcc ? vector::zero
+          : par ? aCloud[i]
+          : (Ui - Up[i])*invDt
+        );
         const vector f(m*(g - a));
         const vector mi((xi - c) ^ f);
 
@@ -227,6 +237,22 @@ bool Foam::functionObjects::cpmLiquidState::execute()
         }
     }
 
+    if (par)
+    {
+        FixedList<scalar, 12> sums
+        ({
+            sx, sy, sz, fx, fy, fz, mx, my, mz, vol, dErr, ke
+        });
+        forAll(sums, k) reduce(sums[k], sumOp<scalar>());
+        sx = sums[0]; sy = sums[1]; sz = sums[2];
+        fx = sums[3]; fy = sums[4]; fz = sums[5];
+        mx = sums[6]; my = sums[7]; mz = sums[8];
+        vol = sums[9]; dErr = sums[10]; ke = sums[11];
+        reduce(nFluid, sumOp<label>());
+        reduce(nInside, sumOp<label>());
+        reduce(nOut, sumOp<label>());
+    }
+
     const point xG
     (
         nFluid ? point(sx, sy, sz)/nFluid : point(Zero)
@@ -238,7 +264,7 @@ bool Foam::functionObjects::cpmLiquidState::execute()
     const vector Mtank(T.r().invTransform(M));
     const scalar densityError = nInside ? dErr/nInside : 0;
 
-    if (writeToFile())
+    if (writeToFile() && Pstream::master())
     {
         OFstream& os = file();
         writeCurrentTime(os);

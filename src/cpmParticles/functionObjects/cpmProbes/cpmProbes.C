@@ -7,6 +7,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "cpmProbes.H"
+#include "PstreamReduceOps.H"
 #include "IOmanip.H"
 #include "addToRunTimeSelectionTable.H"
 #include "OStringStream.H"
@@ -346,11 +347,31 @@ bool Foam::functionObjects::cpmProbes::execute()
     }
 
     const label nSamples = xGlobal_.size();
+    const cpm::cpmCloudFields& cloud = search.cloud();
     #pragma omp parallel for schedule(dynamic)
     for (label s = 0; s < nSamples; ++s)
     {
-        pSample_[s] =
-            pressure_.estimate(search, xGlobal_[s], near_[s], nSample_[s]);
+        // A parallel run: the process whose box holds the point samples
+        // it (its ghosts make the neighbourhood whole), the others give 0
+        if (cloud.ownsPoint(T.invTransformPoint(xGlobal_[s])))
+        {
+            pSample_[s] = pressure_.estimate
+            (
+                search, xGlobal_[s], near_[s], nSample_[s]
+            );
+        }
+        else
+        {
+            pSample_[s] = 0;
+            nSample_[s] = 0;
+        }
+    }
+    if (Pstream::parRun())
+    {
+        reduce(pSample_, sumOp<scalarField>());
+        labelField n(nSample_);
+        reduce(n, sumOp<labelField>());
+        nSample_ = n;
     }
 
     for (label probei = 0; probei < nProbes; ++probei)

@@ -139,9 +139,35 @@ Foam::scalar Foam::functionObjects::cpmWaveGauges::elevation
         if (s < -re || s > len + re) continue;
         const scalar r2 = max(magSqr(d) - s*s, scalar(0));
         if (r2 >= re2) continue;
+        if (!cloud.owned(j)) continue;
         s_.append(s);
         r2_.append(r2);
         fluid_.append(kind[j] == cpm::FLUID);
+    }
+    if (Pstream::parRun())
+    {
+        // Every process's owned particles near the line, everywhere (in
+        // process order): the level is then computed alike on all
+        List<scalarList> S(Pstream::nProcs()), R(Pstream::nProcs());
+        List<boolList> F(Pstream::nProcs());
+        S[Pstream::myProcNo()] = s_;
+        R[Pstream::myProcNo()] = r2_;
+        F[Pstream::myProcNo()] = fluid_;
+        Pstream::gatherList(S);
+        Pstream::scatterList(S);
+        Pstream::gatherList(R);
+        Pstream::scatterList(R);
+        Pstream::gatherList(F);
+        Pstream::scatterList(F);
+        s_.clear();
+        r2_.clear();
+        fluid_.clear();
+        forAll(S, proc)
+        {
+            s_.append(S[proc]);
+            r2_.append(R[proc]);
+            fluid_.append(F[proc]);
+        }
     }
     const label m = s_.size();
 
@@ -475,7 +501,7 @@ bool Foam::functionObjects::cpmWaveGauges::execute()
 
     measure(search, h_);
 
-    if (writeToFile())
+    if (writeToFile() && Pstream::master())
     {
         OFstream& os = file();
         const Omanip<int> w = valueWidth(1);

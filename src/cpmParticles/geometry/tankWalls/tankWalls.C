@@ -26,7 +26,8 @@ Foam::cpm::tankWalls::tankWalls
     solid_(settings.tank()),
     nFluid_(0),
     withNormals_(false),
-    nReflected_(0)
+    nReflected_(0),
+    R_(quaternion::I)
 {}
 
 
@@ -114,11 +115,61 @@ void Foam::cpm::tankWalls::attach
 }
 
 
+void Foam::cpm::tankWalls::reattach
+(
+    const cpmCloudFields& cloud,
+    const label nFluid
+)
+{
+    nFluid_ = nFluid;
+    const vectorField& x = cloud.positions();
+    const label nW = cloud.size() - nFluid_;
+    x0Wall_.setSize(nW);
+    const septernion T
+    (
+        motion_.moving()
+      ? motion_.transformation(settings_.time().value())
+      : septernion::I
+    );
+    for (label w = 0; w < nW; ++w)
+    {
+        x0Wall_[w] = T.invTransformPoint(x[nFluid_ + w]);
+    }
+    if (withNormals_)
+    {
+        n0Wall_.setSize(nW);
+        const scalar R = (settings_.nWallLayers() + 0.5)*space_.L0;
+        for (label w = 0; w < nW; ++w)
+        {
+            n0Wall_[w] = space_.project(tank_.wallNormal(x0Wall_[w], R));
+        }
+    }
+    setFluidCount(nFluid_, cloud.size());
+}
+
+
+void Foam::cpm::tankWalls::setFluidCount(const label nFluid, const label n)
+{
+    nFluid_ = nFluid;
+    if (withNormals_)
+    {
+        nWall_.setSize(n);
+        nWall_ = Zero;
+        const label nW = min(n0Wall_.size(), n - nFluid_);
+        for (label w = 0; w < nW; ++w)
+        {
+            nWall_[nFluid_ + w] = space_.project(R_.transform(n0Wall_[w]));
+        }
+    }
+}
+
+
 void Foam::cpm::tankWalls::move(const scalar t, cpmCloudFields& cloud)
 {
     motion_.kinematics(t, x0Wall_, xWallNew_, UWallNew_, AWallNew_);
     const septernion T(motion_.transformation(t));
     solid_.setPose(T);
+    R_ = T.r();
 
     vectorField& x = cloud.positions();
     vectorField& U = cloud.U();

@@ -72,6 +72,9 @@ class tankWalls
         //- Fluid particles put back through a wall face in the last guard
         label nReflected_;
 
+        //- The tank's rotation at the last move (the global normals)
+        quaternion R_;
+
         // Work arrays (grown, never shrunk)
 
             pointField xWallNew_;
@@ -109,6 +112,16 @@ public:
 
         const tankMotion& motion() const { return motion_; }
         bool moving() const { return motion_.moving(); }
+
+        //- A parallel run's new layout of its particles: the tank-frame
+        //  positions and normals of the walls of cloud (fluid first), the
+        //  cloud's time being the last move's (accelerations untouched)
+        void reattach(const cpmCloudFields& cloud, const label nFluid);
+
+        //- A parallel run: the fluid count of the cloud's layout changed
+        //  (ghosts added or dropped; the walls keep their order), n the
+        //  cloud's size
+        void setFluidCount(const label nFluid, const label n);
 
         //- The walls at the current pose (free-surface test)
         const tankSolid& solid() const { return solid_; }

@@ -7,6 +7,9 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "cpmCloudFields.H"
+#include "cpmDecomposition.H"
+#include "UIndirectList.H"
+#include <type_traits>
 #include "cpmTypes.H"
 #include "IFstream.H"
 #include "OSspecific.H"
@@ -442,7 +445,14 @@ Foam::cpm::cpmCloudFields::cpmCloudFields
     // Written since 2026-12 (wall pressure); older cases restart
     a_(fieldIO(runTime, cloudName, "a")),
     aRead_(false),
-    fieldRead_()
+    fieldRead_(),
+    stepAcceleration_(),
+    oldDensity_(),
+    viscousTerm_(),
+    nOwnedFluid_(-1),
+    nGhostFluid_(0),
+    nOwnedWall_(0),
+    decomposition_(nullptr)
 {
     if (read_)
     {
@@ -458,12 +468,38 @@ Foam::cpm::cpmCloudFields::cpmCloudFields
         {
             a_.setSize(size(), Zero);
         }
+        stepAcceleration_.setSize(size(), Zero);
+        oldDensity_.setSize(size(), Zero);
+        viscousTerm_.setSize(size(), Zero);
         checkSizes();
     }
 }
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::cpm::cpmCloudFields::setOwnership
+(
+    const label nOwnedFluid,
+    const label nGhostFluid,
+    const label nOwnedWall,
+    const cpmDecomposition* decomposition
+)
+{
+    nOwnedFluid_ = nOwnedFluid;
+    nGhostFluid_ = nGhostFluid;
+    nOwnedWall_ = nOwnedWall;
+    decomposition_ = decomposition;
+}
+
+
+bool Foam::cpm::cpmCloudFields::ownsPoint(const point& xTank) const
+{
+    return
+        !decomposition_
+     || decomposition_->owner(xTank) == Pstream::myProcNo();
+}
+
 
 bool Foam::cpm::cpmCloudFields::found
 (
@@ -497,6 +533,9 @@ void Foam::cpm::cpmCloudFields::setSize(const label n)
     grow(p_);
     grow(rho_);
     grow(a_);
+    grow(stepAcceleration_);
+    grow(oldDensity_);
+    grow(viscousTerm_);
 
     // Labels: Zero is not convertible to label in v1912
     const label n0 = kind_.size();
@@ -541,6 +580,48 @@ bool Foam::cpm::cpmCloudFields::writeObject
 ) const
 {
     checkSizes();
+
+    if (nOwnedFluid_ >= 0)
+    {
+        // Only the owned particles: the ghosts belong to other processes
+        const label w0 = nOwnedFluid_ + nGhostFluid_;
+        labelList sel(nOwnedFluid_ + nOwnedWall_);
+        for (label i = 0; i < nOwnedFluid_; ++i) sel[i] = i;
+        for (label w = 0; w < nOwnedWall_; ++w) sel[nOwnedFluid_ + w] = w0 + w;
+
+        const Time& t = time();
+        auto io = [&](const word& name)
+        {
+            return IOobject
+            (
+                name, t.timeName(), "lagrangian"/cloudName_, t,
+                IOobject::NO_READ, IOobject::NO_WRITE, false
+            );
+        };
+        auto put = [&](const auto& fld)
+        {
+            using Type = typename std::decay<decltype(fld[0])>::type;
+            const IOField<Type> f
+            (
+                io(fld.name()), List<Type>(UIndirectList<Type>(fld, sel))
+            );
+            return f.writeObject(fmt, ver, cmp, valid);
+        };
+        const cpmPositions pos
+        (
+            io(positions_.name()),
+            vectorField(UIndirectList<vector>(positions_.positions(), sel))
+        );
+        bool ok = pos.writeObject(fmt, ver, cmp, valid);
+        ok = put(U_) && ok;
+        ok = put(p_) && ok;
+        ok = put(rho_) && ok;
+        ok = put(kind_) && ok;
+        ok = put(freeSurface_) && ok;
+        ok = put(a_) && ok;
+        return ok;
+    }
+
 
     bool ok = positions_.writeObject(fmt, ver, cmp, valid);
     ok = U_.writeObject(fmt, ver, cmp, valid) && ok;

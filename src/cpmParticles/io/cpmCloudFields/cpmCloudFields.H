@@ -78,6 +78,7 @@ SourceFiles
 
 #include "cpmPositions.H"
 #include "IOField.H"
+#include "point.H"
 #include "labelField.H"
 #include "scalarField.H"
 #include "Time.H"
@@ -129,6 +130,29 @@ private:
 
         //- Names of the files read
         wordHashSet fieldRead_;
+
+        //- The last step's velocity change over its time step, all of it
+        //  (collisions and wall guard included; not written): what a
+        //  parallel run's liquid state uses for (U^{n+1} - U^n)/dt, since
+        //  its particles change process and order between steps
+        vectorField stepAcceleration_;
+
+        //- A parallel run's state of the next step, computed at the end of
+        //  the last one where the serial run computes it at the start of
+        //  the next (the particles change process and order in between):
+        //  the density at x^n over the last step's neighbours (the
+        //  incremental source's rho^n) and nu lap U^n with the last step's
+        //  operators (the predictor's viscous term). Not written.
+        scalarField oldDensity_;
+        vectorField viscousTerm_;
+
+        //- A parallel run's layout [owned fluid | ghost fluid | owned walls
+        //  | ghost walls] (nOwnedFluid_ -1: a serial run, all owned), and
+        //  its decomposition
+        label nOwnedFluid_;
+        label nGhostFluid_;
+        label nOwnedWall_;
+        const class cpmDecomposition* decomposition_;
 
 
     // Private Member Functions
@@ -258,6 +282,49 @@ public:
             //  that wrote them)
             bool accelerationRead() const { return aRead_; }
 
+            //- (U^{n+1} - U^n)/dt of the last step (zero before the first
+            //  step of a run; kept by parallel runs only)
+            vectorField& stepAcceleration() { return stepAcceleration_; }
+            const vectorField& stepAcceleration() const
+            {
+                return stepAcceleration_;
+            }
+
+            //- Parallel runs: rho^n and nu lap U^n for the next step
+            scalarField& oldDensity() { return oldDensity_; }
+            const scalarField& oldDensity() const { return oldDensity_; }
+            vectorField& viscousTerm() { return viscousTerm_; }
+            const vectorField& viscousTerm() const { return viscousTerm_; }
+
+
+        // Parallel runs
+
+            //- Set by cpmDomain after every change of the layout
+            void setOwnership
+            (
+                const label nOwnedFluid,
+                const label nGhostFluid,
+                const label nOwnedWall,
+                const cpmDecomposition* decomposition
+            );
+
+            //- Whether particle i is this process's (every one in a serial
+            //  run); the ghosts are copies of other processes' particles
+            bool owned(const label i) const
+            {
+                return
+                    nOwnedFluid_ < 0
+                 || i < nOwnedFluid_
+                 || (
+                        i >= nOwnedFluid_ + nGhostFluid_
+                     && i < nOwnedFluid_ + nGhostFluid_ + nOwnedWall_
+                    );
+            }
+
+            //- Whether a tank-frame location is in this process's box
+            //  (always in a serial run)
+            bool ownsPoint(const point& xTank) const;
+
 
         // The IO objects, e.g. for their instance() or objectPath()
 
@@ -281,7 +348,8 @@ public:
             }
 
             //- Check the sizes, then write the seven fields into
-            //  <time().timeName()>/lagrangian/<cloudName>/
+            //  <time().timeName()>/lagrangian/<cloudName>/ (a parallel
+            //  run: the owned particles only)
             virtual bool writeObject
             (
                 IOstream::streamFormat fmt,

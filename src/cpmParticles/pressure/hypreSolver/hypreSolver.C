@@ -15,6 +15,7 @@ License
 #include "HYPRE_IJ_mv.h"
 #include "HYPRE_parcsr_ls.h"
 #include <cstdlib>
+#include "PstreamReduceOps.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -237,73 +238,30 @@ Foam::cpm::hypreSolver::hypreSolver
 }
 
 
-// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
-Foam::solverPerformance Foam::cpm::hypreSolver::solve
+Foam::label Foam::cpm::hypreSolver::runHypre
 (
-    const cpmSparseMatrix& A,
+    const bool distributed,
+    const label ilower,
+    const label iupper,
+    const UList<int>& cols,
+    const scalar target,
     UList<scalar>& x,
-    const UList<scalar>& b
+    scalar& res2
 )
 {
-    using namespace vectorOps;
-
-    const word name("hypre" + methodNames[method_]);
-
-    startValues s0;
-    solverPerformance perf0;
-    if (!start(name, A, x, b, s0, perf0))
-    {
-        return perf0;
-    }
-
-    const label n = A.n();
-    const scalar normB = s0.normB;
-    const scalar nf = s0.nf;
-    const scalar res0 = s0.res0;
-    if (normB == 0)
-    {
-        // A x = 0: x = 0 (the matrix is regular)
-        x = 0;
-        return solverPerformance(name, fieldName_, res0, 0, 0, true, false);
-    }
-
-    // hypre's relative tolerance is on ||r||/||b||, ours on ||r||/nf
-    const scalar target = max(tolerance_, relTol_*res0)*nf/normB;
-
-    // BoomerAMG's strength of connection assumes a positive diagonal; the
-    // fluid rows have a negative one (the Laplacian), the wall rows a
-    // positive one. Rows with a negative diagonal go in negated (b too),
-    // which changes no residual norm
-    rows_.resize(n);
-    rowSizes_.resize(n);
-    vals_.resize(A.vals().size());
-    bSigned_.resize(n);
-    const UList<label>& start = A.rowStarts();
-    const UList<scalar>& vals = A.vals();
-    for (label i = 0; i < n; ++i)
-    {
-        rows_[i] = i;
-        rowSizes_[i] = start[i + 1] - start[i];
-        const scalar sgn = (A.diagPos()[i] >= 0 && A.diag(i) < 0) ? -1 : 1;
-        for (label e = start[i]; e < start[i + 1]; ++e)
-        {
-            vals_[e] = sgn*vals[e];
-        }
-        bSigned_[i] = sgn*b[i];
-    }
     static_assert(sizeof(HYPRE_BigInt) == sizeof(label), "label size");
     static_assert(sizeof(HYPRE_Real) == sizeof(scalar), "scalar size");
 
-    const MPI_Comm comm = MPI_COMM_SELF;
+    const MPI_Comm comm = distributed ? MPI_COMM_WORLD : MPI_COMM_SELF;
+    const label n = iupper - ilower + 1;
     HYPRE_IJMatrix Aij;
-    HYPRE_IJMatrixCreate(comm, 0, n - 1, 0, n - 1, &Aij);
+    HYPRE_IJMatrixCreate(comm, ilower, iupper, ilower, iupper, &Aij);
     HYPRE_IJMatrixSetObjectType(Aij, HYPRE_PARCSR);
     HYPRE_IJMatrixSetRowSizes(Aij, rowSizes_.cdata());
     HYPRE_IJMatrixInitialize(Aij);
     HYPRE_IJMatrixSetValues
     (
-        Aij, n, rowSizes_.data(), rows_.cdata(), A.cols().cdata(),
+        Aij, n, rowSizes_.data(), rows_.cdata(), cols.cdata(),
         vals_.cdata()
     );
     HYPRE_IJMatrixAssemble(Aij);
@@ -311,12 +269,12 @@ Foam::solverPerformance Foam::cpm::hypreSolver::solve
     HYPRE_IJMatrixGetObject(Aij, reinterpret_cast<void**>(&parA));
 
     HYPRE_IJVector bij, xij;
-    HYPRE_IJVectorCreate(comm, 0, n - 1, &bij);
+    HYPRE_IJVectorCreate(comm, ilower, iupper, &bij);
     HYPRE_IJVectorSetObjectType(bij, HYPRE_PARCSR);
     HYPRE_IJVectorInitialize(bij);
     HYPRE_IJVectorSetValues(bij, n, rows_.cdata(), bSigned_.cdata());
     HYPRE_IJVectorAssemble(bij);
-    HYPRE_IJVectorCreate(comm, 0, n - 1, &xij);
+    HYPRE_IJVectorCreate(comm, ilower, iupper, &xij);
     HYPRE_IJVectorSetObjectType(xij, HYPRE_PARCSR);
     HYPRE_IJVectorInitialize(xij);
     HYPRE_IJVectorSetValues(xij, n, rows_.cdata(), x.cdata());
@@ -387,6 +345,24 @@ Foam::solverPerformance Foam::cpm::hypreSolver::solve
 
     HYPRE_IJVectorGetValues(xij, n, rows_.cdata(), x.data());
 
+    // ||b - A x|| by hypre, over the processes of comm
+    if (distributed)
+    {
+    HYPRE_IJVector rij;
+    HYPRE_IJVectorCreate(comm, ilower, iupper, &rij);
+    HYPRE_IJVectorSetObjectType(rij, HYPRE_PARCSR);
+    HYPRE_IJVectorInitialize(rij);
+    HYPRE_IJVectorSetValues(rij, n, rows_.cdata(), bSigned_.cdata());
+    HYPRE_IJVectorAssemble(rij);
+    HYPRE_ParVector parR;
+    HYPRE_IJVectorGetObject(rij, reinterpret_cast<void**>(&parR));
+    HYPRE_ParCSRMatrixMatvec(-1.0, parA, parX, 1.0, parR);
+    HYPRE_Real rr = 0;
+    HYPRE_ParVectorInnerProd(parR, parR, &rr);
+    res2 = rr;
+    HYPRE_IJVectorDestroy(rij);
+    }
+
     if (amg)
     {
         HYPRE_BoomerAMGDestroy(amg);
@@ -395,10 +371,161 @@ Foam::solverPerformance Foam::cpm::hypreSolver::solve
     HYPRE_IJVectorDestroy(bij);
     HYPRE_IJMatrixDestroy(Aij);
 
+    return nIter;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::solverPerformance Foam::cpm::hypreSolver::solve
+(
+    const cpmSparseMatrix& A,
+    UList<scalar>& x,
+    const UList<scalar>& b
+)
+{
+    using namespace vectorOps;
+
+    const word name("hypre" + methodNames[method_]);
+
+    startValues s0;
+    solverPerformance perf0;
+    if (!start(name, A, x, b, s0, perf0))
+    {
+        return perf0;
+    }
+
+    const label n = A.n();
+    const scalar normB = s0.normB;
+    const scalar nf = s0.nf;
+    const scalar res0 = s0.res0;
+    if (normB == 0)
+    {
+        // A x = 0: x = 0 (the matrix is regular)
+        x = 0;
+        return solverPerformance(name, fieldName_, res0, 0, 0, true, false);
+    }
+
+    // hypre's relative tolerance is on ||r||/||b||, ours on ||r||/nf
+    const scalar target = max(tolerance_, relTol_*res0)*nf/normB;
+
+    // BoomerAMG's strength of connection assumes a positive diagonal; the
+    // fluid rows have a negative one (the Laplacian), the wall rows a
+    // positive one. Rows with a negative diagonal go in negated (b too),
+    // which changes no residual norm
+    rows_.resize(n);
+    rowSizes_.resize(n);
+    vals_.resize(A.vals().size());
+    bSigned_.resize(n);
+    const UList<label>& start = A.rowStarts();
+    const UList<scalar>& vals = A.vals();
+    for (label i = 0; i < n; ++i)
+    {
+        rows_[i] = i;
+        rowSizes_[i] = start[i + 1] - start[i];
+        const scalar sgn = (A.diagPos()[i] >= 0 && A.diag(i) < 0) ? -1 : 1;
+        for (label e = start[i]; e < start[i + 1]; ++e)
+        {
+            vals_[e] = sgn*vals[e];
+        }
+        bSigned_[i] = sgn*b[i];
+    }
+    scalar res2 = 0;
+    const label nIter =
+        runHypre(false, 0, n - 1, A.cols(), target, x, res2);
+
     A.residual(x, b, r_);
     const scalar res = norm2(n, r_.cdata())/nf;
     const bool conv = std::isfinite(res) && converged(res, res0, nIter);
 
+    return solverPerformance(name, fieldName_, res0, res, nIter, conv, false);
+}
+
+
+Foam::solverPerformance Foam::cpm::hypreSolver::solveDistributed
+(
+    const cpmSparseMatrix& A,
+    const labelUList& ownedRows,
+    const labelUList& globalOf,
+    const label ilower,
+    UList<scalar>& x,
+    const UList<scalar>& b
+)
+{
+    const word name("hypre" + methodNames[method_]);
+    const label n = ownedRows.size();
+    const UList<label>& start = A.rowStarts();
+    const UList<label>& cols = A.cols();
+    const UList<scalar>& vals = A.vals();
+
+    // The owned rows with global column numbers (BoomerAMG's sign
+    // convention as in solve()), and the initial residual
+    label nnz = 0;
+    for (const label r : ownedRows) nnz += start[r + 1] - start[r];
+    rows_.resize(n);
+    rowSizes_.resize(n);
+    cols_.resize(nnz);
+    vals_.resize(nnz);
+    bSigned_.resize(n);
+    xOwned_.resize(n);
+    scalar normB2 = 0;
+    scalar res02 = 0;
+    label e = 0;
+    for (label k = 0; k < n; ++k)
+    {
+        const label r = ownedRows[k];
+        rows_[k] = ilower + k;
+        const scalar sgn = (A.diagPos()[r] >= 0 && A.diag(r) < 0) ? -1 : 1;
+        scalar Ax = 0;
+        label size = 0;
+        for (label q = start[r]; q < start[r + 1]; ++q)
+        {
+            const label g = globalOf[cols[q]];
+            if (g < 0) continue;
+            cols_[e] = g;
+            vals_[e] = sgn*vals[q];
+            Ax += vals[q]*x[cols[q]];
+            ++e;
+            ++size;
+        }
+        rowSizes_[k] = size;
+        bSigned_[k] = sgn*b[r];
+        xOwned_[k] = x[r];
+        normB2 += b[r]*b[r];
+        res02 += (b[r] - Ax)*(b[r] - Ax);
+    }
+    reduce(normB2, sumOp<scalar>());
+    reduce(res02, sumOp<scalar>());
+    const scalar normB = std::sqrt(normB2);
+    const scalar nf = normFactor(normB, std::sqrt(res02));
+    const scalar res0 = std::sqrt(res02)/nf;
+
+    if (normB == 0)
+    {
+        for (const label r : ownedRows) x[r] = 0;
+        return solverPerformance(name, fieldName_, res0, 0, 0, true, false);
+    }
+    if (!std::isfinite(res0))
+    {
+        return solverPerformance
+        (
+            name, fieldName_, res0, res0, 0, false, false
+        );
+    }
+
+    const scalar target = max(tolerance_, relTol_*res0)*nf/normB;
+    scalar res2 = 0;
+    const label nIter = runHypre
+    (
+        true, ilower, ilower + n - 1, cols_, target, xOwned_, res2
+    );
+    for (label k = 0; k < n; ++k)
+    {
+        x[ownedRows[k]] = xOwned_[k];
+    }
+
+    const scalar res = std::sqrt(res2)/nf;
+    const bool conv = std::isfinite(res) && converged(res, res0, nIter);
     return solverPerformance(name, fieldName_, res0, res, nIter, conv, false);
 }
 

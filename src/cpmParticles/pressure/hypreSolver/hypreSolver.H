@@ -12,10 +12,12 @@ Description
     FlexGMRES, GMRES or BiCGSTAB preconditioned by BoomerAMG (algebraic
     multigrid, one V-cycle per application), or BoomerAMG on its own.
     The matrix goes to hypre's IJ / ParCSR interface once per step (its
-    pattern changes with the neighbours); hypre is MPI-ready, which the
-    distributed solver will need. In a serial run MPI is initialised here
-    (one process) if nobody has; hypre 2.26 of Debian has no OpenMP, so a
-    solve uses one core.
+    pattern changes with the neighbours). In a parallel run
+    (solveDistributed) each process gives the rows it owns, numbered
+    globally, and hypre solves on MPI_COMM_WORLD: the only pressure solver
+    of parallel runs. In a serial run MPI is initialised here (one
+    process) if nobody has; hypre 2.26 of Debian has no OpenMP, so a solve
+    uses one core.
 
     Residuals are those of every cpmLinearSolver (||b - A x||/||b||,
     computed here before and after hypre's solve); hypre is asked for
@@ -106,6 +108,7 @@ private:
         DynamicList<int> cols_;
         DynamicList<scalar> vals_;
         DynamicList<scalar> bSigned_;
+        DynamicList<scalar> xOwned_;
 
 
     // Private Member Functions
@@ -113,6 +116,21 @@ private:
         //- Initialise MPI (one process) and hypre once per program
         static void initialise();
 
+        //- Build the IJ system of rows [ilower, iupper] (global numbers:
+        //  rows_, rowSizes_, cols, vals_, bSigned_ of this process), solve
+        //  it to the relative tolerance target from x, write x; returns
+        //  the iterations and, in res2, ||b - A x||^2 (over all processes
+        //  when distributed: MPI_COMM_WORLD, else MPI_COMM_SELF)
+        label runHypre
+        (
+            const bool distributed,
+            const label ilower,
+            const label iupper,
+            const UList<int>& cols,
+            const scalar target,
+            UList<scalar>& x,
+            scalar& res2
+        );
 
 
 public:
@@ -135,6 +153,23 @@ public:
         virtual solverPerformance solve
         (
             const cpmSparseMatrix& A,
+            UList<scalar>& x,
+            const UList<scalar>& b
+        );
+
+        //- The rows of a parallel run's system owned by this process
+        //  (ownedRows: local rows of A, in global order from ilower),
+        //  solved with all processes; globalOf: global number of every
+        //  local row of A (-1: not a row anywhere, the entry dropped).
+        //  x: local rows, the non-owned ones holding their owners' values
+        //  (for the initial residual). Residuals as in solve(), over all
+        //  processes.
+        solverPerformance solveDistributed
+        (
+            const cpmSparseMatrix& A,
+            const labelUList& ownedRows,
+            const labelUList& globalOf,
+            const label ilower,
             UList<scalar>& x,
             const UList<scalar>& b
         );

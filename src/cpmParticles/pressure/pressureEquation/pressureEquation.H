@@ -209,6 +209,10 @@ public:
         label nPinned() const { return nPinned_; }
 
         const cpmSparseMatrix& matrix() const { return A_; }
+
+        //- Row of each particle (-1: Dirichlet) and particle of each row
+        const UList<label>& rowOf() const { return rowOf_; }
+        const UList<label>& particleOf() const { return particleOf_; }
         const UList<scalar>& source() const { return b_; }
 };
 

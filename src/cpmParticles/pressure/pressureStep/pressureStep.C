@@ -7,6 +7,8 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "pressureStep.H"
+#include "hypreSolver.H"
+#include "PstreamReduceOps.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -17,6 +19,9 @@ Foam::cpm::pressureStep::pressureStep(const cpmSettings& settings)
     source_(pressureSource::New(settings.cpmDict())),
     solver_(cpmLinearSolver::New("p", settings.pressureSolverDict())),
     fallback_(),
+    domain_(nullptr),
+    hypre_(nullptr),
+    nDropped_(0),
     nFallbackSolves_(0),
     assemblyTime_(0)
 {
@@ -54,6 +59,96 @@ void Foam::cpm::pressureStep::storeOldState
 }
 
 
+void Foam::cpm::pressureStep::setDomain(const cpmDomain& domain)
+{
+    hypre_ = dynamic_cast<hypreSolver*>(&solver_());
+    if (!hypre_)
+    {
+        FatalIOErrorInFunction(settings_.pressureSolverDict())
+            << "Entry 'solver' is " << solver_->type() << ", which solves on"
+            << " one process; a parallel run needs solver hypre (e.g. method"
+            << " GMRES; preconditioner BoomerAMG;)" << exit(FatalIOError);
+    }
+    domain_ = &domain;
+    if (fallback_.valid())
+    {
+        Info<< "    pressure fallback solver " << fallback_->type()
+            << ": not used in a parallel run" << nl;
+        fallback_.clear();
+    }
+}
+
+
+Foam::solverPerformance Foam::cpm::pressureStep::solveDistributed
+(
+    scalarField& p
+)
+{
+    const cpmDomain& dom = *domain_;
+    const UList<label>& particleOf = ppe_.particleOf();
+    const label nRows = particleOf.size();
+
+    ownedRows_.clear();
+    for (label r = 0; r < nRows; ++r)
+    {
+        if (dom.owned(particleOf[r])) ownedRows_.append(r);
+    }
+
+    // Global numbers: this process's rows follow those of the lower ones
+    labelList counts(Pstream::nProcs(), 0);
+    counts[Pstream::myProcNo()] = ownedRows_.size();
+    Pstream::gatherList(counts);
+    Pstream::scatterList(counts);
+    label ilower = 0;
+    for (label proc = 0; proc < Pstream::myProcNo(); ++proc)
+    {
+        ilower += counts[proc];
+    }
+
+    globalOf_.setSize(p.size());
+    globalOf_ = -1;
+    forAll(ownedRows_, k)
+    {
+        globalOf_[particleOf[ownedRows_[k]]] = ilower + k;
+    }
+    dom.updateGhosts(globalOf_);
+
+    globalOfRow_.resize(nRows);
+    xRows_.resize(nRows);
+    for (label r = 0; r < nRows; ++r)
+    {
+        globalOfRow_[r] = globalOf_[particleOf[r]];
+        xRows_[r] = p[particleOf[r]];
+    }
+
+    // Entries of owned rows whose column is not a row of its owner
+    const cpmSparseMatrix& A = ppe_.matrix();
+    label nDropped = 0;
+    for (const label r : ownedRows_)
+    {
+        for (label e = A.rowStart(r); e < A.rowStart(r + 1); ++e)
+        {
+            if (globalOfRow_[A.cols()[e]] < 0) ++nDropped;
+        }
+    }
+    nDropped_ = returnReduce(nDropped, sumOp<label>());
+
+    const solverPerformance perf = hypre_->solveDistributed
+    (
+        A, ownedRows_, globalOfRow_, ilower, xRows_, ppe_.source()
+    );
+
+    p = 0;
+    for (const label r : ownedRows_)
+    {
+        p[particleOf[r]] = xRows_[r];
+    }
+    dom.updateGhosts(p);
+
+    return perf;
+}
+
+
 Foam::solverPerformance Foam::cpm::pressureStep::solve
 (
     const vectorField& x,
@@ -82,6 +177,12 @@ Foam::solverPerformance Foam::cpm::pressureStep::solve
     assemblyTime_ = lap(t0);
 
     pOld_ = p;
+    if (domain_)
+    {
+        solverPerformance perf = solveDistributed(p);
+        perf.print(Info.masterStream(0));
+        return perf;
+    }
     solverPerformance perf = ppe_.solve(solver_(), p);
     perf.print(Info.masterStream(0));
 

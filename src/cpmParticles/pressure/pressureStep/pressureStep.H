@@ -14,7 +14,9 @@ Description
     with the linear solver of system/fvSolution solvers.p and, when that
     does not converge, again from the same start with the fallback solver;
     optionally cuts negative fluid pressure at zero (MPS practice: liquid
-    carries no tension).
+    carries no tension). In a parallel run (setDomain) the owned rows are
+    solved with all processes by hypre (solvers.p must be solver hypre;
+    no fallback) and the ghosts get their owners' pressure.
 
 Usage
     \table
@@ -38,6 +40,7 @@ SourceFiles
 #include "pressureEquation.H"
 #include "pressureSource.H"
 #include "cpmLinearSolver.H"
+#include "cpmDomain.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -64,6 +67,17 @@ class pressureStep
 
         //- Solver tried when solver_ does not converge (or none)
         autoPtr<cpmLinearSolver> fallback_;
+
+        //- The process's particles in a parallel run (else null)
+        const cpmDomain* domain_;
+
+        //- Parallel run: the hypre solver, and work arrays
+        class hypreSolver* hypre_;
+        DynamicList<label> ownedRows_;
+        DynamicList<label> globalOfRow_;
+        labelField globalOf_;
+        DynamicList<scalar> xRows_;
+        label nDropped_;
 
         //- Number of solves that needed the fallback
         label nFallbackSolves_;
@@ -119,6 +133,28 @@ public:
         );
 
         const pressureEquation& equation() const { return ppe_; }
+
+        //- Whether the source needs the density at x^n
+        bool needsOldDensity() const { return source_->needsOldDensity(); }
+
+        //- A parallel run: the density at x^n computed by the solver
+        void setOldDensity(const scalarField& rhoN)
+        {
+            source_->setOldDensity(rhoN);
+        }
+
+        //- A parallel run: solve the owned rows with the other processes
+        //  (needs solver hypre; FatalIOError naming system/fvSolution
+        //  otherwise)
+        void setDomain(const cpmDomain& domain);
+
+        //- The parallel solve (setDomain)
+        solverPerformance solveDistributed(scalarField& p);
+
+        //- Parallel run: matrix entries of owned rows dropped at the last
+        //  solve because the column's owner did not make it a row (a
+        //  halo too thin for the free-surface decision; 0 expected)
+        label nDropped() const { return nDropped_; }
 
         label nFallbackSolves() const { return nFallbackSolves_; }
 

@@ -170,8 +170,14 @@ void Foam::cpm::cpmDiagnostics::writeStep
     {
         Info<< maxAcc_ << " m/s^2";
     }
-    Info<< " (particle " << maxAccParticle_ << ")" << nl
-        << "Timing [s]: neighbours " << timings_.neighbours
+    Info<< " (particle " << maxAccParticle_ << ")" << nl;
+    writeTimings();
+}
+
+
+void Foam::cpm::cpmDiagnostics::writeTimings() const
+{
+    Info<< "Timing [s]: neighbours " << timings_.neighbours
         << " operators " << timings_.operators
         << " freeSurface " << timings_.freeSurface
         << " pressure " << timings_.pressure
@@ -198,6 +204,82 @@ void Foam::cpm::cpmDiagnostics::writeStep
         Info<< " output " << timings_.output;
     }
     Info<< nl;
+}
+
+
+void Foam::cpm::cpmDiagnostics::writeParallelStep
+(
+    const cpmDomain& domain,
+    const taylorOperators& ops,
+    const pressureEquation& ppe,
+    const scalar maxShift
+) const
+{
+    // Counts over the owned particles of every process
+    const label nOwnF = domain.nOwnFluid();
+    const label w0 = nOwnF + domain.nGhostFluid();
+    const labelField& fs = cloud_.freeSurface();
+    const UList<label>& rowOf = ppe.rowOf();
+    FixedList<label, 9> c(Zero);
+    c[0] = nOwnF;
+    c[1] = domain.nOwnWall();
+    for (label i = 0; i < nOwnF; ++i)
+    {
+        if (fs[i]) ++c[2];
+        const label st = ops.stencil(i);
+        if (st == taylorOperators::NONE) ++c[3];
+        if (st == taylorOperators::REDUCED) ++c[4];
+        if (st == taylorOperators::FIRST) ++c[5];
+        if (rowOf[i] >= 0) ++c[6];
+    }
+    for (label w = 0; w < domain.nOwnWall(); ++w)
+    {
+        if (rowOf[w0 + w] >= 0) ++c[7];
+    }
+    c[8] = domain.nArrived();
+    FixedList<label, 9> sum(c);
+    forAll(sum, k) reduce(sum[k], sumOp<label>());
+    label nMin = nOwnF, nMax = nOwnF, nGhost = domain.nGhostFluid();
+    reduce(nMin, minOp<label>());
+    reduce(nMax, maxOp<label>());
+    reduce(nGhost, sumOp<label>());
+
+    // The largest acceleration and where
+    scalar acc = maxAcc_;
+    reduce(acc, maxOp<scalar>());
+    label where = (maxAcc_ == acc) ? Pstream::myProcNo() : Pstream::nProcs();
+    reduce(where, minOp<label>());
+    label particle = (where == Pstream::myProcNo()) ? maxAccParticle_ : -1;
+    reduce(particle, maxOp<label>());
+    scalar shift = maxShift;
+    reduce(shift, maxOp<scalar>());
+
+    const vector& g = settings_.g();
+    Info<< "cpm: fluid " << sum[0] << ", wall " << sum[1]
+        << ", free surface " << sum[2] << ", isolated " << sum[3]
+        << ", operator fallbacks " << sum[4] << " reduced " << sum[5]
+        << " first-order, PPE rows " << sum[6] << " fluid " << sum[7]
+        << " wall, max shift " << shift/settings_.L0() << " L0"
+        << " (ghosts included), max |a - g| ";
+    if (mag(g) > 0)
+    {
+        Info<< acc/mag(g) << " g";
+    }
+    else
+    {
+        Info<< acc << " m/s^2";
+    }
+    Info<< " (processor " << where << " particle " << particle << ")" << nl
+        << "cpm parallel: fluid per process " << nMin << "-" << nMax
+        << ", ghost fluid " << nGhost << ", migrated " << sum[8];
+    // The exchanges since the last line (the last step's migration and
+    // ghosts, this step's ghost updates), summed over the processes
+    FixedList<scalar, 4> traffic(domain.takeTraffic());
+    forAll(traffic, k) reduce(traffic[k], sumOp<scalar>());
+    Info<< ", sent " << label(traffic[0]) << " messages: "
+        << label(traffic[1]) << " particles + " << label(traffic[2])
+        << " values = " << traffic[3]/1e6 << " MB" << nl;
+    writeTimings();
 }
 
 

@@ -28,6 +28,7 @@ SourceFiles
 #include "cpmCloudFields.H"
 #include "taylorOperators.H"
 #include "pressureEquation.H"
+#include "cpmDomain.H"
 #include <chrono>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -85,6 +86,12 @@ private:
         string trouble_;
 
 
+    // Private Member Functions
+
+        //- The step's timing line
+        void writeTimings() const;
+
+
 public:
 
     // Constructors
@@ -118,6 +125,16 @@ public:
         void accelerationPeak(const label nFluid);
 
         //- The step's log lines
+        //- The step's line of a parallel run: counts over the owned
+        //  particles of all processes, and the timings of this one
+        void writeParallelStep
+        (
+            const cpmDomain& domain,
+            const taylorOperators& ops,
+            const pressureEquation& ppe,
+            const scalar maxShift
+        ) const;
+
         void writeStep
         (
             const label nFluid,

@@ -8,6 +8,7 @@ License
 
 #include "cpmSolver.H"
 #include "cpmTime.H"
+#include "PstreamReduceOps.H"
 
 using std::chrono::steady_clock;
 
@@ -116,7 +117,18 @@ void Foam::cpm::cpmSolver::writeInfo() const
         << (settings_.adjustTimeStep() ? Foam::name(settings_.maxCo()) : word())
         << nl
         << "    particles: " << nFluid_ << " fluid, "
-        << cloud_.size() - nFluid_ << " wall" << nl << endl;
+        << cloud_.size() - nFluid_ << " wall";
+    if (domain_.valid())
+    {
+        label nF = domain_->nOwnFluid();
+        label nW = domain_->nOwnWall();
+        reduce(nF, sumOp<label>());
+        reduce(nW, sumOp<label>());
+        Info<< " on processor 0 (ghosts included); " << nF << " fluid, "
+            << nW << " wall in all" << nl;
+        domain_->writeInfo(Info);
+    }
+    Info<< nl << endl;
 }
 
 
@@ -127,6 +139,11 @@ void Foam::cpm::cpmSolver::predictor(const scalar dt)
     const vector g(settings_.g());
     const scalar nu = settings_.nu();
     const bool viscous = (nu > 0);
+
+    // A parallel run carries nu lap U^n with its particles (computed at
+    // the end of the last step, with that step's operators, as here)
+    const bool carried = domain_.valid();
+    const vectorField& viscTerm = cloud_.viscousTerm();
 
     U0_.resize(nFluid_);
     Ustar_.resize(cloud_.size());
@@ -148,7 +165,7 @@ void Foam::cpm::cpmSolver::predictor(const scalar dt)
         vector a(g);
         if (viscous)
         {
-            a += nu*ops_.laplacian(i, nbr_, U);
+            a += carried ? viscTerm[i] : nu*ops_.laplacian(i, nbr_, U);
         }
         Ustar_[i] = space_.project(U[i] + dt*a);
     }
@@ -246,7 +263,7 @@ void Foam::cpm::cpmSolver::corrector(const scalar dt)
     {
         a[i] = (U[i] - U0_[i])*invDt;
     }
-    diagnostics_.accelerationPeak(nFluid_);
+    diagnostics_.accelerationPeak(nOwnedFluid());
 }
 
 
@@ -255,7 +272,7 @@ bool Foam::cpm::cpmSolver::checkState()
     if
     (
         !diagnostics_.checkFinite()
-     || !diagnostics_.checkSpeed(nFluid_, runTime_.deltaTValue())
+     || !diagnostics_.checkSpeed(nOwnedFluid(), runTime_.deltaTValue())
     )
     {
         return false;
@@ -284,6 +301,81 @@ bool Foam::cpm::cpmSolver::checkState()
         return diagnostics_.fail("a fluid particle left the tank", out);
     }
     return true;
+}
+
+
+Foam::label Foam::cpm::cpmSolver::nOwnedFluid() const
+{
+    return domain_.valid() ? domain_->nOwnFluid() : nFluid_;
+}
+
+
+void Foam::cpm::cpmSolver::carryNextStepState(const bool withGhosts)
+{
+    // What the serial run computes at the start of the next step, from the
+    // positions and velocities now and this step's neighbours and operators
+    const vectorField& x = cloud_.positions();
+    if (pressure_.needsOldDensity())
+    {
+        weight_.density(x, nbr_, mass_, cloud_.oldDensity());
+    }
+    const scalar nu = settings_.nu();
+    if (nu > 0)
+    {
+        const vectorField& U = cloud_.U();
+        vectorField& visc = cloud_.viscousTerm();
+        // The ghosts' own values only before the first step: later the
+        // fresh ghosts bring their owners'
+        const label n = withGhosts ? nFluid_ : nOwnedFluid();
+        #pragma omp parallel for schedule(static)
+        for (label i = 0; i < n; ++i)
+        {
+            visc[i] = nu*ops_.laplacian(i, nbr_, U);
+        }
+    }
+}
+
+
+Foam::septernion Foam::cpm::cpmSolver::tankPose(const scalar t) const
+{
+    return
+        walls_.moving()
+      ? walls_.motion().transformation(t)
+      : septernion::I;
+}
+
+
+bool Foam::cpm::cpmSolver::syncOk(const bool ok)
+{
+    if (!domain_.valid())
+    {
+        return ok;
+    }
+    if (returnReduce(ok, andOp<bool>()))
+    {
+        return true;
+    }
+
+    // The first process in trouble reports it (the master prints it)
+    List<string> msgs(Pstream::nProcs());
+    if (!ok)
+    {
+        msgs[Pstream::myProcNo()] =
+            "processor " + Foam::name(Pstream::myProcNo()) + ": "
+          + diagnostics_.troubleMessage();
+    }
+    Pstream::gatherList(msgs);
+    Pstream::scatterList(msgs);
+    parallelTrouble_.clear();
+    for (const string& m : msgs)
+    {
+        if (!m.empty())
+        {
+            parallelTrouble_ = m;
+            break;
+        }
+    }
+    return false;
 }
 
 
@@ -320,6 +412,12 @@ Foam::cpm::cpmSolver::cpmSolver(Time& runTime)
         wallFriction::New(space_, settings_.cpmDict(), settings_.nu())
     ),
     diagnostics_(settings_, cloud_),
+    domain_
+    (
+        cpmDomain::active()
+      ? new cpmDomain(runTime, space_, space_.L0, settings_.re())
+      : nullptr
+    ),
     nFluid_(0),
     nIsolated_(0),
     nCollided_(0),
@@ -341,9 +439,21 @@ Foam::cpm::cpmSolver::cpmSolver(Time& runTime)
             << exit(FatalIOError);
     }
 
-    if (cloud_.wasRead())
+    // A parallel run restarts when any process read a cloud (a process
+    // may hold none: a restart on more processes than wrote the state)
+    bool restarted = cloud_.wasRead();
+    if (domain_.valid())
     {
-        Info<< "Restart: read " << cloud_.size() << " particles from "
+        reduce(restarted, orOp<bool>());
+    }
+    if (restarted)
+    {
+        label n = cloud_.size();
+        if (domain_.valid())
+        {
+            reduce(n, sumOp<label>());
+        }
+        Info<< "Restart: read " << n << " particles from "
             << runTime.timeName()/"lagrangian"/cloud_.cloudName() << nl;
     }
     else
@@ -354,9 +464,22 @@ Foam::cpm::cpmSolver::cpmSolver(Time& runTime)
 
     walls_.attach
     (
-        cloud_, nFluid_, cloud_.wasRead(),
+        cloud_, nFluid_, restarted,
         pressure_.needsWallNormals() || friction_->active()
     );
+
+    if (domain_.valid())
+    {
+        // Every process generated the whole cloud, or read its share of a
+        // parallel run: each keeps what its box owns
+        const septernion T0(tankPose(runTime.value()));
+        domain_->distribute(cloud_, nFluid_, T0, !restarted);
+        walls_.reattach(cloud_, nFluid_);
+        pressure_.setDomain(domain_());
+        domain_->strip(cloud_, nFluid_);
+        domain_->expand(cloud_, nFluid_, T0);
+        walls_.setFluidCount(nFluid_, cloud_.size());
+    }
 
     writeInfo();
 
@@ -367,13 +490,17 @@ Foam::cpm::cpmSolver::cpmSolver(Time& runTime)
 
     walls_.writeOutline();
 
-    if (!updateGeometry())
+    if (!syncOk(updateGeometry()))
     {
         FatalErrorInFunction
             << "Initial particles: " << troubleMessage() << exit(FatalError);
     }
+    if (domain_.valid())
+    {
+        carryNextStepState(true);
+    }
 
-    if (!cloud_.wasRead())
+    if (!restarted)
     {
         // The initial state, so that a run can restart from its start
         runTime_.writeNow();
@@ -386,11 +513,16 @@ Foam::cpm::cpmSolver::cpmSolver(Time& runTime)
 Foam::scalar Foam::cpm::cpmSolver::maxFluidSpeed() const
 {
     const vectorField& U = cloud_.U();
+    const label nOwn = nOwnedFluid();
     scalar umax = 0;
     #pragma omp parallel for schedule(static) reduction(max:umax)
-    for (label i = 0; i < nFluid_; ++i)
+    for (label i = 0; i < nOwn; ++i)
     {
         umax = max(umax, magSqr(U[i]));
+    }
+    if (domain_.valid())
+    {
+        reduce(umax, maxOp<scalar>());
     }
     return std::sqrt(umax);
 }
@@ -417,6 +549,50 @@ void Foam::cpm::cpmSolver::setDeltaT()
 
 bool Foam::cpm::cpmSolver::evolve()
 {
+    if (!domain_.valid())
+    {
+        return step();
+    }
+
+    // The cloud is expanded and its ghosts fresh (the end of the last
+    // step), with rho^n and the viscous term carried; the wall friction
+    // needs the neighbours of this layout (the nearest wall particle)
+    if (friction_->active())
+    {
+        search_.build(cloud_.positions(), settings_.re(), nbr_);
+    }
+
+    const bool ok = step();
+    carryNextStepState(false);
+
+    // Migration and fresh ghosts at t^{n+1}: the function objects and the
+    // next step see exact values around every owned particle; the output
+    // writes the owned ones only
+    const septernion T(tankPose(runTime_.value()));
+    domain_->strip(cloud_, nFluid_);
+    walls_.setFluidCount(nFluid_, cloud_.size());
+    scalar ratio = 1;
+    if (ok && domain_->imbalanced(ratio))
+    {
+        Info<< "cpm: the largest share of the fluid is " << ratio
+            << " x the mean: the boxes are cut again" << nl;
+        domain_->distribute(cloud_, nFluid_, T, false);
+        walls_.reattach(cloud_, nFluid_);
+        domain_->strip(cloud_, nFluid_);
+        domain_->countRebalance();
+        domain_->decomposition().writeInfo(Info);
+    }
+    if (ok)
+    {
+        domain_->expand(cloud_, nFluid_, T);
+        walls_.setFluidCount(nFluid_, cloud_.size());
+    }
+    return ok;
+}
+
+
+bool Foam::cpm::cpmSolver::step()
+{
     if (!functionsChecked_)
     {
         settings_.checkFunctions();
@@ -433,7 +609,14 @@ bool Foam::cpm::cpmSolver::evolve()
     auto t0 = steady_clock::now();
 
     // 0. What the pressure source needs of x^n; walls to the new time
-    pressure_.storeOldState(x, nbr_, weight_, mass_);
+    if (domain_.valid())
+    {
+        pressure_.setOldDensity(cloud_.oldDensity());
+    }
+    else
+    {
+        pressure_.storeOldState(x, nbr_, weight_, mass_);
+    }
     if (walls_.moving())
     {
         walls_.move(runTime_.value(), cloud_);
@@ -444,7 +627,7 @@ bool Foam::cpm::cpmSolver::evolve()
     const scalar tPredictor = lap(t0);
 
     // 2-4. Neighbours, density, free surface, operators at x*
-    if (!updateGeometry())
+    if (!syncOk(updateGeometry()))
     {
         return false;
     }
@@ -494,14 +677,43 @@ bool Foam::cpm::cpmSolver::evolve()
     }
     // The writing since the last step's line
     time.output = cpmRunTime_ ? cpmRunTime_->takeOutputTime() : -1;
-    diagnostics_.writeStep
-    (
-        nFluid_, nFree, nIsolated_, ops_, pressure_.equation(), nCollided_,
-        maxShift_
-    );
+    if (domain_.valid())
+    {
+        diagnostics_.writeParallelStep
+        (
+            domain_(), ops_, pressure_.equation(), maxShift_
+        );
+        if (pressure_.nDropped())
+        {
+            Info<< "cpm parallel: " << pressure_.nDropped() << " pressure"
+                << " matrix entries dropped (a ghost's row decided apart"
+                << " from its owner's)" << nl;
+        }
+    }
+    else
+    {
+        diagnostics_.writeStep
+        (
+            nFluid_, nFree, nIsolated_, ops_, pressure_.equation(),
+            nCollided_, maxShift_
+        );
+    }
 
     // 9. Wall guard and trouble detection
-    const bool ok = checkState();
+    const bool ok = syncOk(checkState());
+
+    if (domain_.valid())
+    {
+        // The step's whole velocity change, for the liquid state (the
+        // particles change order before the function objects run)
+        vectorField& aStep = cloud_.stepAcceleration();
+        const label nOwn = nOwnedFluid();
+        const scalar invDt = 1/dt;
+        for (label i = 0; i < nOwn; ++i)
+        {
+            aStep[i] = (U[i] - U0_[i])*invDt;
+        }
+    }
 
     walls_.writeMovedOutline();
     if (nLimited_)

@@ -30,6 +30,14 @@ Description
     false on numerical trouble, with the step, time and particle in
     troubleMessage().
 
+    In a parallel run (cpmDomain) the steps run on the process's owned and
+    ghost particles; what the serial run computes at the start of a step
+    from the last step's neighbours (rho^n, the viscous term) is computed
+    at the end of the last one and carried by the particles through the
+    migration and the fresh ghosts; the pressure is solved distributed.
+    Trouble on one process stops all of them, the first one's message
+    reported.
+
 Usage
     Dictionaries: see cpmSettings, tankWalls, pressureStep and the models;
     constant/cpmProperties also holds freeSurface{}, operators{},
@@ -56,6 +64,7 @@ SourceFiles
 #include "cpmSettings.H"
 #include "cpmCloudFields.H"
 #include "tankWalls.H"
+#include "cpmDomain.H"
 #include "cellLinkedList.H"
 #include "densityWeight.H"
 #include "taylorOperators.H"
@@ -120,6 +129,12 @@ class cpmSolver
 
         cpmDiagnostics diagnostics_;
 
+        //- The process's share of a parallel run (else null)
+        autoPtr<cpmDomain> domain_;
+
+        //- A parallel run's trouble, as the master reports it
+        string parallelTrouble_;
+
         label nFluid_;
         label nIsolated_;
 
@@ -173,6 +188,23 @@ class cpmSolver
         //- Step 9: trouble checks around the wall guard; false on trouble
         bool checkState();
 
+        //- Steps 0-9 on the particles held (owned and ghosts)
+        bool step();
+
+        //- A parallel run, at the end of a step: rho^n and nu lap U^n of
+        //  the next step, which the particles carry through the migration
+        void carryNextStepState(const bool withGhosts);
+
+        //- Fluid particles owned by this process (all in a serial run)
+        label nOwnedFluid() const;
+
+        //- The tank's pose at time t (identity at rest)
+        septernion tankPose(const scalar t) const;
+
+        //- A parallel run: true if ok on every process; else the first
+        //  process's trouble becomes everyone's troubleMessage()
+        bool syncOk(const bool ok);
+
 
 public:
 
@@ -196,7 +228,10 @@ public:
         //- The trouble found by the last evolve()
         const string& troubleMessage() const
         {
-            return diagnostics_.troubleMessage();
+            return
+                parallelTrouble_.empty()
+              ? diagnostics_.troubleMessage()
+              : parallelTrouble_;
         }
 
         const cpmCloudFields& cloud() const { return cloud_; }

@@ -88,6 +88,16 @@ public:
             const scalar mass
         );
 
+        virtual bool needsOldDensity() const
+        {
+            return true;
+        }
+
+        virtual void setOldDensity(const scalarField& rhoN)
+        {
+            rhoN_ = rhoN;
+        }
+
         virtual void source
         (
             const scalarField& rhoStar,

@@ -93,6 +93,17 @@ public:
         )
         {}
 
+        //- Whether the source needs the density at x^n
+        virtual bool needsOldDensity() const
+        {
+            return false;
+        }
+
+        //- A parallel run: the density at x^n, computed by the solver at
+        //  the end of the last step (as storeOldDensity would)
+        virtual void setOldDensity(const scalarField& rhoN)
+        {}
+
         //- The source per particle from the density rho* at x*
         virtual void source
         (
