@@ -88,7 +88,12 @@ int main(int argc, char *argv[])
             runTime.writeNow();
             Info<< nl << "--> cpmSloshFoam: " << cpm.troubleMessage().c_str()
                 << nl << "    The state at this time was written to "
-                << runTime.timePath() << nl << endl;
+                << (
+                       Pstream::parRun()
+                     ? runTime.globalPath()/"processor*"/runTime.timeName()
+                     : runTime.timePath()
+                   )
+                << nl << endl;
             Serr<< "--> cpmSloshFoam: " << cpm.troubleMessage().c_str()
                 << endl;
 

@@ -19,8 +19,12 @@
 #       messages our exchanges: one per neighbour box for the ghosts and two
 #                for the updates (three, plus one where particles migrate),
 #                each exchange preceded by PstreamBuffers' all-to-all of
-#                sizes (P values); hypre: per iteration a halo exchange per
-#                level and a few global reductions
+#                sizes (P values); hypre: per GMRES iteration one product
+#                with the matrix (the rows within r_e across each face: a
+#                slab cut sends 2 lattice columns of the cross-section) and
+#                a V-cycle (per level two relaxation sweeps with A_l's halo,
+#                restriction and interpolation with P_l's), and i + 1 global
+#                reductions at iteration i
 #       time     T(P) = c_local (n + G) + c_solve n / e_solve(P)
 #                       + bytes / beta + (messages) alpha
 #                c_local, c_solve: the measured serial cost per fluid
@@ -84,6 +88,8 @@ def main():
         nF = int(re.search(r"particles: (\d+) fluid, (\d+) wall", s_log).group(1))
         ghosts = [int(g) for g in re.findall(r"ghost fluid (\d+)", p_log)]
         traffic = re.findall(r"sent (\d+) messages: (\d+) particles \+ (\d+) values = (\S+) MB", p_log)
+        ppe = re.findall(r"pressure by hypre: (\d+) iterations, (\d+) multigrid levels; a product with the "
+                         r"matrix sends (\d+) messages of (\d+) values \(finest level\), (\d+) / (\d+)", p_log)
         sp, pp = phases(s_log), phases(p_log)
         h = float(L0) * hByL0
         columns = math.floor(hByL0 + 0.5)
@@ -104,6 +110,17 @@ def main():
             print("  per step, both processes: measured %d messages, %d particles, %.3f MB; model "
                   "%d messages (2 x 3), %.3f MB at 164 B per ghost particle (fluid and walls)" %
                   (msgs, parts, mb, 6, 164 * parts / 1e6))
+        if ppe:
+            it = statistics.median(int(q[0]) for q in ppe)
+            lev = statistics.median(int(q[1]) for q in ppe)
+            m0 = statistics.median(int(q[2]) for q in ppe)
+            v0 = statistics.median(int(q[3]) for q in ppe)
+            mL = statistics.median(int(q[4]) for q in ppe)
+            vModel = 2 * 2 * area / float(L0) ** 2
+            print("  pressure solve: %d iterations, %d levels; a product sends %d messages of %d values "
+                  "(model: %d fluid rows within r_e across the cut, + the wall rows there); %d messages "
+                  "over the levels; model per step %d iterations x (1 + 2 x %d) = %d messages" %
+                  (it, lev, m0, v0, vModel, mL, it, mL, it * (1 + 2 * mL)))
         print("  serial: %.3f s/step, of which solve %.3f; c_local %.2f us, c_solve %.2f us per fluid "
               "particle" % (ts, sp["solve"], 1e6 * cLocal, 1e6 * cSolve))
         print("  2 processes: measured %.3f s/step; model c_local (n + G/2) + solve(measured %.3f) = %.3f "
@@ -132,6 +149,16 @@ def main():
         ideal = (cLocal + cSolve) * n
         print("  %s: G/n = %.2f; local %.3f s, solve %.3f s, bytes %.3f s, messages %.4f s per step; "
               "efficiency %.0f %%" % (name, G / n, tLocal, tSolve, tBytes, tMsgs, 100 * ideal / T))
+    # The pressure solve's latency, which e_solve stands for: 20 iterations,
+    # 10 levels, 26 neighbours at every level (an upper bound: coarse levels
+    # have fewer), i + 1 reductions of log2(P) steps at iteration i
+    it, lev = 20, 10
+    msgs = it * (1 + 4 * lev) * nb
+    reds = it * (it + 3) / 2
+    tLat = msgs * alpha + reds * math.log2(P) * alpha
+    print("  the solve's latency (inside e_solve): %d iterations x (1 + 4 x %d levels) x %d neighbours = "
+          "%d messages and %d reductions per step: %.3f s against its %.3f s of work" %
+          (it, lev, nb, msgs, reds, tLat, cSolve * n))
     return 0
 
 

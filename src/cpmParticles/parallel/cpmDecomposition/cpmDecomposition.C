@@ -6,7 +6,6 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "cpmDecomposition.H"
-#include "Time.H"
 #include "labelVector.H"
 
 #include <algorithm>
@@ -179,31 +178,6 @@ Foam::cpm::cpmDecomposition::cpmDecomposition
     cuts_[1].setSize(n0*(n1 - 1), 0);
     cuts_[2].setSize(n0*n1*(n2 - 1), 0);
 }
-
-
-Foam::cpm::cpmDecomposition::cpmDecomposition
-(
-    const Time& runTime,
-    const spaceInfo& space
-)
-:
-    cpmDecomposition
-    (
-        IOdictionary
-        (
-            IOobject
-            (
-                "decomposeParDict",
-                runTime.system(),
-                runTime,
-                IOobject::MUST_READ,
-                IOobject::NO_WRITE,
-                false
-            )
-        ),
-        space
-    )
-{}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //

@@ -136,12 +136,9 @@ public:
 
     // Constructors
 
-        //- Read system/decomposeParDict of runTime's case; FatalIOError on
-        //  a missing or inconsistent entry. nDims and the 2D normal check
-        //  that the case's normal is not split.
-        cpmDecomposition(const Time& runTime, const spaceInfo& space);
-
-        //- From a dictionary (the tests)
+        //- From system/decomposeParDict (read by cpmDomain); FatalIOError
+        //  on a missing or inconsistent entry; the space's 2D normal may
+        //  not be split
         cpmDecomposition(const dictionary& dict, const spaceInfo& space);
 
 

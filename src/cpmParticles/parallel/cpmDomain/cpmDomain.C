@@ -134,11 +134,12 @@ void Foam::cpm::cpmDomain::recut(const UList<point>& xTank)
 }
 
 
-void Foam::cpm::cpmDomain::sendToOwners
+Foam::label Foam::cpm::cpmDomain::sendToOwners
 (
     cpmCloudFields& cloud,
     label& nFluid,
-    const septernion& T
+    const septernion& T,
+    const bool withWalls
 )
 {
     // Fluid and walls of a cloud [fluid (nFluid) | walls] to their owners
@@ -150,6 +151,11 @@ void Foam::cpm::cpmDomain::sendToOwners
     List<records> out(nProcs);
     forAll(x, i)
     {
+        if (i >= nFluid && !withWalls)
+        {
+            keepWall.add(cloud, i);
+            continue;
+        }
         const label o = decomp_.owner(T.invTransformPoint(x[i]));
         if (o == me)
         {
@@ -171,6 +177,7 @@ void Foam::cpm::cpmDomain::sendToOwners
     }
     pBufs.finishedSends();
 
+    const label nStayed = keepFluid.size();
     records all;
     all.addAll(keepFluid);
     List<records> in(nProcs);
@@ -194,6 +201,7 @@ void Foam::cpm::cpmDomain::sendToOwners
         }
     }
     all.copyTo(cloud);
+    return nStayed;
 }
 
 
@@ -302,7 +310,19 @@ Foam::cpm::cpmDomain::cpmDomain
     const scalar re
 )
 :
-    decomp_(runTime, space),
+    dict_
+    (
+        IOobject
+        (
+            "decomposeParDict",
+            runTime.system(),
+            runTime,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    ),
+    decomp_(dict_, space),
     halo_(4*re + L0),
     maxImbalance_(0.2),
     nOwnFluid_(0),
@@ -321,18 +341,7 @@ Foam::cpm::cpmDomain::cpmDomain
     nValuesSent_(0),
     bytesSent_(0)
 {
-    const IOdictionary dict
-    (
-        IOobject
-        (
-            "decomposeParDict",
-            runTime.system(),
-            runTime,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE,
-            false
-        )
-    );
+    const IOdictionary& dict = dict_;
     if (decomp_.nDomains() != Pstream::nProcs())
     {
         FatalIOErrorInFunction(dict)
@@ -438,7 +447,7 @@ void Foam::cpm::cpmDomain::distribute
     }
     else
     {
-        sendToOwners(cloud, nFluid, T);
+        sendToOwners(cloud, nFluid, T, true);
     }
 
     // The owned walls in each other box's halo: fixed from now on
@@ -469,58 +478,12 @@ void Foam::cpm::cpmDomain::expand
     const septernion& T
 )
 {
-    // Migration: fluid that left the box goes to its owner
-    const label me = Pstream::myProcNo();
-    const label nProcs = Pstream::nProcs();
-    const vectorField& x = cloud.positions();
-
-    List<DynamicList<label>> leave(nProcs);
-    boolList stays(nFluid, true);
-    label nLeft = 0;
-    for (label i = 0; i < nFluid; ++i)
-    {
-        const label o = decomp_.owner(T.invTransformPoint(x[i]));
-        if (o != me)
-        {
-            leave[o].append(i);
-            stays[i] = false;
-            ++nLeft;
-        }
-    }
-
-    PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
-    for (label proc = 0; proc < nProcs; ++proc)
-    {
-        if (proc == me) continue;
-        records r;
-        for (const label i : leave[proc]) r.add(cloud, i);
-        UOPstream os(proc, pBufs);
-        r.write(os);
-        count(r.size(), 0);
-    }
-    pBufs.finishedSends();
-
-    records all;
-    for (label i = 0; i < nFluid; ++i)
-    {
-        if (stays[i]) all.add(cloud, i);
-    }
-    label nArrived = 0;
-    for (label proc = 0; proc < nProcs; ++proc)
-    {
-        if (proc == me) continue;
-        UIPstream is(proc, pBufs);
-        records r;
-        r.read(is);
-        nArrived += r.size();
-        all.addAll(r);
-    }
-    const label nOwnF = all.size();
-    for (label i = nFluid; i < cloud.size(); ++i) all.add(cloud, i);
-    all.copyTo(cloud);
-    nFluid = nOwnF;
-    nArrived_ = nArrived;
-    nLeft_ = nLeft;
+    // Migration: the fluid that left the box goes to its owner (the walls
+    // stay, in their order: their boxes move with the tank)
+    const label nHeld = nFluid;
+    const label nStayed = sendToOwners(cloud, nFluid, T, false);
+    nLeft_ = nHeld - nStayed;
+    nArrived_ = nFluid - nStayed;
 
     addGhosts(cloud, nFluid, T, false);
 }

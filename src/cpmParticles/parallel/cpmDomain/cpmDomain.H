@@ -61,6 +61,7 @@ SourceFiles
 #include "cpmDecomposition.H"
 #include "cpmCloudFields.H"
 #include "septernion.H"
+#include "IOdictionary.H"
 #include "argList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -77,6 +78,9 @@ namespace cpm
 class cpmDomain
 {
     // Private Data
+
+        //- system/decomposeParDict
+        const IOdictionary dict_;
 
         cpmDecomposition decomp_;
 
@@ -122,12 +126,16 @@ class cpmDomain
     // Private Member Functions
 
         //- Every particle of a cloud [fluid | walls] to the process whose
-        //  box holds it; the cloud becomes [owned fluid | owned walls]
-        void sendToOwners
+        //  box holds it; the cloud becomes [owned fluid | owned walls] (the
+        //  fluid that stayed first, in its order; so are the walls).
+        //  Returns the fluid count that stayed. withWalls false: the walls
+        //  stay without a test (a step's migration)
+        label sendToOwners
         (
             cpmCloudFields& cloud,
             label& nFluid,
-            const septernion& T
+            const septernion& T,
+            const bool withWalls
         );
 
         //- Count one message of particles or values

@@ -14,6 +14,7 @@ License
 #include "HYPRE.h"
 #include "HYPRE_IJ_mv.h"
 #include "HYPRE_parcsr_ls.h"
+#include "_hypre_parcsr_ls.h"
 #include <cstdlib>
 #include "PstreamReduceOps.H"
 
@@ -201,7 +202,8 @@ Foam::cpm::hypreSolver::hypreSolver
         ))
     ),
     strongThreshold_(dict.getOrDefault<scalar>("strongThreshold", 0.7)),
-    aggressiveLevels_(dict.getOrDefault<label>("aggressiveLevels", 1))
+    aggressiveLevels_(dict.getOrDefault<label>("aggressiveLevels", 1)),
+    traffic_(Zero)
 {
     const word pc(dict.getOrDefault<word>("preconditioner", "BoomerAMG"));
     if (pc != "BoomerAMG" && pc != "none")
@@ -342,6 +344,49 @@ Foam::label Foam::cpm::hypreSolver::runHypre
     }
     // Not converging is an error code of hypre's; judged below instead
     HYPRE_ClearAllErrors();
+
+    if (distributed)
+    {
+        // The halo of a matrix-vector product, finest level and summed
+        // over the multigrid levels' A and P (docs/parallel.md's model)
+        auto halo = [](hypre_ParCSRMatrix* M, label& msgs, label& vals)
+        {
+            if (!M) return;
+            if (!hypre_ParCSRMatrixCommPkg(M))
+            {
+                hypre_MatvecCommPkgCreate(M);
+            }
+            hypre_ParCSRCommPkg* pkg = hypre_ParCSRMatrixCommPkg(M);
+            const HYPRE_Int ns = hypre_ParCSRCommPkgNumSends(pkg);
+            msgs += ns;
+            vals += hypre_ParCSRCommPkgSendMapStart(pkg, ns);
+        };
+        traffic_ = Zero;
+        traffic_[0] = nIter;
+        halo
+        (
+            reinterpret_cast<hypre_ParCSRMatrix*>(parA),
+            traffic_[2], traffic_[3]
+        );
+        if (amg)
+        {
+            hypre_ParAMGData* d = reinterpret_cast<hypre_ParAMGData*>(amg);
+            const label nLevels = hypre_ParAMGDataNumLevels(d);
+            traffic_[1] = nLevels;
+            for (label l = 0; l < nLevels; ++l)
+            {
+                halo(hypre_ParAMGDataAArray(d)[l], traffic_[4], traffic_[5]);
+                if (l < nLevels - 1)
+                {
+                    halo
+                    (
+                        hypre_ParAMGDataPArray(d)[l],
+                        traffic_[4], traffic_[5]
+                    );
+                }
+            }
+        }
+    }
 
     HYPRE_IJVectorGetValues(xij, n, rows_.cdata(), x.data());
 

@@ -110,6 +110,11 @@ private:
         DynamicList<scalar> bSigned_;
         DynamicList<scalar> xOwned_;
 
+        //- The last distributed solve: iterations, multigrid levels, the
+        //  messages and values this process sends for a product with the
+        //  matrix, and the same summed over the levels' A and P
+        FixedList<label, 6> traffic_;
+
 
     // Private Member Functions
 
@@ -164,6 +169,9 @@ public:
         //  x: local rows, the non-owned ones holding their owners' values
         //  (for the initial residual). Residuals as in solve(), over all
         //  processes.
+        //- The last distributed solve's traffic (traffic_)
+        const FixedList<label, 6>& traffic() const { return traffic_; }
+
         solverPerformance solveDistributed
         (
             const cpmSparseMatrix& A,

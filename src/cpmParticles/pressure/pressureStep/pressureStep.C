@@ -145,6 +145,14 @@ Foam::solverPerformance Foam::cpm::pressureStep::solveDistributed
     }
     dom.updateGhosts(p);
 
+    // The solve's own traffic, summed over the processes (the log)
+    FixedList<label, 6> t(hypre_->traffic());
+    for (label k = 2; k < 6; ++k) reduce(t[k], sumOp<label>());
+    Info<< "cpm parallel: pressure by hypre: " << t[0] << " iterations, "
+        << t[1] << " multigrid levels; a product with the matrix sends "
+        << t[2] << " messages of " << t[3] << " values (finest level), "
+        << t[4] << " / " << t[5] << " over the levels' A and P" << nl;
+
     return perf;
 }
 
